@@ -122,7 +122,7 @@ static void test_dam_break(void **state) {
   assert_non_null(s);
   m0 = fluid_mass(s);
   for (r = 0; r < n && ref[2 * r] <= 3.0; r++) {
-    double T = ref[2 * r], Z = ref[2 * r + 1], front = -1, zs, ritter = 1 + sqrt(2.0) * T;
+    double T = ref[2 * r], Z = ref[2 * r + 1], front = -1, zs, ritter = 1 + 2 * T;
     int i;
     while (s->t < T / k) {
       isph_error err;
@@ -137,16 +137,18 @@ static void test_dam_break(void **state) {
     printf("  T = %.3f: Z = %.3f, Martin & Moyce %.3f (%+.1f %%), Ritter bound %.3f\n", T, zs, Z,
            100 * (zs - Z) / Z, ritter);
     if (fabs(zs - Z) / Z > worst) worst = fabs(zs - Z) / Z;
-    /* Ritter's inviscid shallow-water front is an upper bound */
+    /* Ritter's inviscid shallow-water front, Z = 1 + 2T (H = 2a: 2 sqrt(g H) t / a
+     * = 2T; ../shared/ref/analytic_Ritter_dambreak_dry.csv), is an upper bound */
     assert_true(zs < ritter);
   }
   assert_int_equal(failures, 0);
   assert_true(fluid_mass(s) == m0);
   /* issue 3 asks for 10 %; the surge runs 15-19 % ahead of the experiment at
-   * this resolution. The tip moves at Ritter's inviscid speed 2 sqrt(g 2a)
-   * once T > 1.5; most of the lead is taken before T = 0.8, while the
-   * experiment's gate was still opening. The bound asserted is what the
-   * solver holds now, 20 %. */
+   * this resolution (and more at a/80). Most of the lead is taken before
+   * T = 0.8, while the experiment's gate was still opening (Koshizuka & Oka
+   * 1996, same column, are 5 % faster than Martin & Moyce there); from T = 2
+   * to 2.55 the tip advances 1.5 a per unit T against the experiment's 1.28
+   * and Ritter's 2. The bound asserted is what the solver holds now, 20 %. */
   CHECK_LE(worst, 0.20, "worst |Z - Z_exp| / Z_exp for T <= 3");
   tu_sim_free(s);
 }
