@@ -1,6 +1,6 @@
 /* Diagnostics after each step: velocity divergence after projection (the
- * error the paper's method is meant to reduce), kinetic energy, mass, and the
- * NaN/infinity check. */
+ * error the paper's method is meant to reduce), kinetic and potential energy,
+ * mass, and the NaN/infinity check. */
 #include "isph/physics.h"
 
 /* div(u^{n+1})_i with the pair cache of the step (positions before the move). */
@@ -26,7 +26,7 @@ static isph_status bad(const isph_sim *s, int i, const char *field, isph_error *
 
 isph_status isph_diag_update(isph_sim *s, isph_error *err) {
   isph_stats *st = &s->stats;
-  isph_real maxd = 0, sumd = 0, ke = 0, mass = 0, u2max = 0, a2max = 0;
+  isph_real maxd = 0, sumd = 0, ke = 0, pe = 0, mass = 0, u2max = 0, a2max = 0;
   int i, nf = s->n_fluid, interior = 0;
   for (i = 0; i < nf; i++) {
     isph_real u2 = s->u[i] * s->u[i] + s->v[i] * s->v[i];
@@ -41,6 +41,7 @@ isph_status isph_diag_update(isph_sim *s, isph_error *err) {
       interior++;
     }
     ke += s->m[i] * u2 / 2;
+    pe -= s->m[i] * (s->prm.gravity[0] * s->x[i] + s->prm.gravity[1] * s->y[i]);
     mass += s->m[i];
     if (u2 > u2max) u2max = u2;
     if (a2 > a2max) a2max = a2;
@@ -48,6 +49,7 @@ isph_status isph_diag_update(isph_sim *s, isph_error *err) {
   st->max_div = maxd;
   st->mean_div = interior ? sumd / (isph_real)interior : 0;
   st->kinetic_energy = ke;
+  st->potential_energy = pe;
   st->mass = mass;
   st->max_speed = isph_sqrt(u2max);
   st->max_accel = isph_sqrt(a2max);

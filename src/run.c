@@ -14,7 +14,7 @@
 #include "port.h"
 
 #define NAME_MAX_LEN ISPH_RUN_PATH_MAX
-#define SERIES_FIXED 13
+#define SERIES_FIXED 14
 /* Relative tolerance of a time read back from frames.csv: a FLOAT=1 build
  * prints times with 9 significant digits (isph_writer_real), within 5e-9. */
 #define TIME_TOL 1e-8
@@ -88,7 +88,7 @@ static double front_x(const isph_sim *s) {
 
 static isph_status series_header(isph_writer *w, const isph_sim *s, isph_error *err) {
   static const char *fixed[SERIES_FIXED] = {"t", "dt", "step", "cg_iters", "cg_residual", "max_div",
-                                            "mean_div", "kinetic_energy", "mass", "max_speed",
+                                            "mean_div", "kinetic_energy", "potential_energy", "mass", "max_speed",
                                             "n_surface", "wall_clamps", "front_x"};
   char extra[2 * ISPH_MAX_PROBES][16];
   const char *names[SERIES_FIXED + 2 * ISPH_MAX_PROBES];
@@ -117,6 +117,7 @@ static isph_status series_row(isph_writer *w, const isph_sim *s, isph_error *err
   v[n++] = (double)st->max_div;
   v[n++] = (double)st->mean_div;
   v[n++] = (double)st->kinetic_energy;
+  v[n++] = (double)st->potential_energy;
   v[n++] = (double)st->mass;
   v[n++] = (double)st->max_speed;
   v[n++] = st->n_surface;

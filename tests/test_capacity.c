@@ -361,7 +361,9 @@ static void check_fail_after(int formats, int steps, int *series, int *frames) {
     expect_text(err.message, "small/");
     if (strstr(err.message, "series.csv")) {
       (*series)++;
-      assert_true(r.s->step < steps);
+      /* at most the steps asked: a failure in the series' last flush, at
+       * close, comes after the last step */
+      assert_true(r.s->step <= steps);
     }
     if (strstr(err.message, "frame_")) (*frames)++;
     assert_int_equal(rs.fail_step, r.s->step);

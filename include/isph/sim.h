@@ -25,6 +25,8 @@ typedef struct isph_stats {
   isph_real max_speed;     /* fluid [m/s] */
   isph_real max_accel;     /* fluid [m/s^2] */
   isph_real kinetic_energy; /* sum m |u|^2 / 2 [J/m] */
+  isph_real potential_energy; /* -sum m g.r [J/m]: with the kinetic energy, the budget of a
+                               * free-surface flow (the projection should never add to it) */
   isph_real mass;           /* sum of fluid masses [kg/m] */
   int n_surface;            /* particles flagged as free surface */
   int wall_clamps;          /* fluid particles put back out of a wall this step */
