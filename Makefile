@@ -4,6 +4,7 @@
 #   make run        build and run the default case (embedded-sized dam break)
 #   make test       build and run every CMocka test (installs libcmocka-dev if root)
 #   make bench      benchmarks (never part of make test)
+#   make compare    the pressure-gradient operators compared (tests/compare.mk)
 #   make FLOAT=1    single-precision build (ISPH_REAL_FLOAT=1)
 #   make PORT=posix platform folder under port/ (posix, bare)
 #   make install PREFIX=/usr/local DESTDIR=
@@ -44,7 +45,7 @@ BIN = $(BUILD)/isph
 
 TEST_SRC = $(sort $(wildcard tests/test_*.c))
 TEST_BIN = $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
-TEST_SUPPORT_OBJ = $(patsubst tests/%.c,$(BUILD)/tests/%.o,$(filter-out tests/test_%.c tests/bench_%.c tests/fingerprint.c tests/trace.c,$(wildcard tests/*.c)))
+TEST_SUPPORT_OBJ = $(patsubst tests/%.c,$(BUILD)/tests/%.o,$(filter-out tests/test_%.c tests/bench_%.c tests/fingerprint.c tests/trace.c tests/compare.c,$(wildcard tests/*.c)))
 BENCH_SRC = $(sort $(wildcard tests/bench_*.c))
 BENCH_BIN = $(patsubst tests/%.c,$(BUILD)/tests/%,$(BENCH_SRC))
 
@@ -145,5 +146,7 @@ hashes: $(FINGERPRINT)
 # ---- targets kept beside their code -----------------------------------------
 # port/bare/bare.mk: make cross TARGET=cortex-m, make cross-run, make size
 # tests/fuzz.mk:     make fuzz FUZZ_SECONDS=N
+# tests/compare.mk:  make compare (the pressure-gradient operators on three scenes, one table)
 -include port/bare/bare.mk
 -include tests/fuzz.mk
+-include tests/compare.mk
