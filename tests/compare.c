@@ -116,20 +116,57 @@ static int finite_stats(const isph_stats *st) {
          isfinite((double)st->kinetic_energy);
 }
 
-static void run_child(const options *o, scene sc, const char *op, int fd) {
+/* What a run keeps between steps besides the report. */
+typedef struct context {
+  double bed, H, x_gate;     /* the scene's bed, depth and (lock exchange) gate [m] */
+  double P0[2], F[2], scale; /* momentum box: initial momentum, external force, momentum scale */
+  double t_sum;              /* sum of the completed steps' dt [s] */
+  series q;                  /* lock exchange: front distances past the gate */
+  FILE *ser;                 /* series_<case>_<operator>.csv, or NULL */
+} context;
+
+/* The scene's figures after a completed step, into r and the series file. */
+static void observe(const options *o, scene sc, const isph_sim *s, context *cx, report *r) {
+  const isph_stats *st = &s->stats;
+  double a = NAN, b = NAN;
+  cx->t_sum += (double)s->dt;
+  r->t = s->t;
+  r->steps++;
+  r->cg_sum += st->cg_iterations;
+  r->mean_div_sum += (double)st->mean_div;
+  if ((double)st->max_div > r->max_div) r->max_div = (double)st->max_div;
+  /* the maxima start as NaN: !(x <= NaN) lets the first sample in */
+  if (sc == STRAT && s->t >= o->strat_settle && !((double)st->max_speed <= r->u_spur))
+    r->u_spur = (double)st->max_speed;
+  if (sc == LOCK) {
+    a = cmp_front_x(s, cx->bed, cx->H);
+    b = cmp_surface_front_x(s, cx->bed, cx->H);
+    series_push(&cx->q, s->t, a - cx->x_gate, cx->x_gate - b);
+    if (!((a - cx->x_gate) / cx->H <= r->travel_H)) r->travel_H = (a - cx->x_gate) / cx->H;
+    if (!((cx->x_gate - b) / cx->H <= r->travel_surf_H)) r->travel_surf_H = (cx->x_gate - b) / cx->H;
+  }
+  if (sc == MOM) {
+    double P[2];
+    cmp_momentum(s, P);
+    a = cmp_momentum_drift(P, cx->P0, cx->F, cx->t_sum, cx->scale);
+    if (!(a <= r->drift)) r->drift = a;
+  }
+  if (!cx->ser) return;
+  fprintf(cx->ser, "%.9g,%.6g,%d,%.6g,%.6g,%.6g", s->t, (double)s->dt, st->cg_iterations, (double)st->mean_div,
+          (double)st->max_div, (double)st->max_speed);
+  if (sc == LOCK) fprintf(cx->ser, ",%.9g,%.9g", a, b);
+  if (sc == MOM) fprintf(cx->ser, ",%.9g", a);
+  fprintf(cx->ser, "\n");
+}
+
+/* Load the case with the operator and end time, set up the sim and the
+ * scene's references; NULL with r->note said on failure. */
+static isph_sim *setup(const options *o, scene sc, const char *op, double end, context *cx, report *r) {
   char path[512], opset[96], endset[64];
   const char *sets[MAX_SETS + 2];
-  double end = sc == STRAT ? o->strat_end : sc == LOCK ? o->lock_end : o->mom_end;
-  double bed, H, gp, x_gate = 0, P0[2], F[2], scale = 1, t_sum = 0, t0 = isph_port_clock();
   int k, nsets = 0;
   isph_params p;
   isph_sim *s;
-  series q = {NULL, NULL, NULL, 0, 0};
-  report r;
-  FILE *ser;
-  memset(&r, 0, sizeof r);
-  r.u_spur = r.fr = r.fr_surf = r.travel_H = r.travel_surf_H = r.drift = NAN;
-  r.outcome = RUN_SETUP;
   snprintf(path, sizeof path, "%s/%s.case", o->cases_dir, scene_name[sc]);
   snprintf(opset, sizeof opset, "solver.pressure_gradient=%s", op);
   snprintf(endset, sizeof endset, "time.end=%.17g", end);
@@ -137,37 +174,49 @@ static void run_child(const options *o, scene sc, const char *op, int fd) {
   sets[nsets++] = opset;
   sets[nsets++] = endset;
   if (tu_load_case(path, sets, nsets, &p) || !(s = tu_sim_new(&p))) {
-    snprintf(r.note, sizeof r.note, "set-up failed (see the log)");
-    send(fd, &r);
-    return;
+    snprintf(r->note, sizeof r->note, "set-up failed (see the log)");
+    return NULL;
   }
-  bed = cmp_bed(&p);
-  H = cmp_depth(&p);
-  gp = cmp_reduced_gravity(&p);
-  r.u_scale = sqrt(gp * H);
-  if (sc == LOCK && cmp_lock_gate(&p, &x_gate, r.note, (int)sizeof r.note)) {
-    send(fd, &r);
-    return;
-  }
-  cmp_momentum(s, P0);
-  cmp_external_force(s, F);
-  if (sc == MOM) scale = cmp_momentum_scale(s);
-  if (sc == MOM && !(scale > 0)) {
-    snprintf(r.note, sizeof r.note, "the initial state is at rest: no momentum scale");
-    send(fd, &r);
-    return;
+  cx->bed = cmp_bed(&p);
+  cx->H = cmp_depth(&p);
+  r->u_scale = sqrt(cmp_reduced_gravity(&p) * cx->H);
+  cmp_momentum(s, cx->P0);
+  cmp_external_force(s, cx->F);
+  cx->scale = cmp_momentum_scale(s);
+  if (sc == MOM && !(cx->scale > 0))
+    snprintf(r->note, sizeof r->note, "the initial state is at rest: no momentum scale");
+  else if (sc == LOCK)
+    cmp_lock_gate(&p, &cx->x_gate, r->note, (int)sizeof r->note); /* the note says why it is not a lock */
+  if (r->note[0]) {
+    tu_sim_free(s);
+    return NULL;
   }
   snprintf(path, sizeof path, "%s/series_%s_%s.csv", o->out, scene_name[sc], op);
-  ser = fopen(path, "w");
-  if (ser)
-    fprintf(ser, "t,dt,cg_iters,mean_div,max_div,max_speed%s\n",
+  cx->ser = fopen(path, "w");
+  if (cx->ser)
+    fprintf(cx->ser, "t,dt,cg_iters,mean_div,max_div,max_speed%s\n",
             sc == LOCK ? ",front_bed_x,front_surface_x" : sc == MOM ? ",momentum_drift" : "");
+  return s;
+}
+
+static void run_child(const options *o, scene sc, const char *op, int fd) {
+  double end = sc == STRAT ? o->strat_end : sc == LOCK ? o->lock_end : o->mom_end, t0 = isph_port_clock();
+  context cx;
+  isph_sim *s;
+  report r;
+  memset(&cx, 0, sizeof cx);
+  memset(&r, 0, sizeof r);
+  r.u_spur = r.fr = r.fr_surf = r.travel_H = r.travel_surf_H = r.drift = NAN;
+  r.outcome = RUN_SETUP;
+  if (!(s = setup(o, sc, op, end, &cx, &r))) {
+    send(fd, &r);
+    return;
+  }
   r.outcome = RUN_OK;
   while (s->t < end - 1e-9 * end) {
     isph_error err;
-    double c0 = isph_port_clock(), t_start = s->t, extra = NAN, extra2 = NAN;
+    double c0 = isph_port_clock(), t_start = s->t;
     isph_status st = isph_step(s, &err);
-    r.clock += isph_port_clock() - c0;
     if (!st && !finite_stats(&s->stats)) {
       st = ISPH_E_NUMERIC;
       snprintf(err.message, sizeof err.message, "a diagnostic (speed, divergence or energy) is not finite");
@@ -179,34 +228,8 @@ static void run_child(const options *o, scene sc, const char *op, int fd) {
       printf("  %s %s: step %ld (from t = %.6g s): %s\n", scene_name[sc], op, s->step + 1, t_start, err.message);
       break;
     }
-    t_sum += (double)s->dt;
-    r.t = s->t;
-    r.steps++;
-    r.cg_sum += s->stats.cg_iterations;
-    r.mean_div_sum += (double)s->stats.mean_div;
-    if ((double)s->stats.max_div > r.max_div) r.max_div = (double)s->stats.max_div;
-    if (sc == STRAT && s->t >= o->strat_settle && !((double)s->stats.max_speed <= r.u_spur))
-      r.u_spur = (double)s->stats.max_speed; /* NaN-initialised: the first sample takes it */
-    if (sc == LOCK) {
-      extra = cmp_front_x(s, bed, H);
-      extra2 = cmp_surface_front_x(s, bed, H);
-      series_push(&q, s->t, extra - x_gate, x_gate - extra2);
-      if (!((extra - x_gate) / H <= r.travel_H)) r.travel_H = (extra - x_gate) / H;
-      if (!((x_gate - extra2) / H <= r.travel_surf_H)) r.travel_surf_H = (x_gate - extra2) / H;
-    }
-    if (sc == MOM) {
-      double P[2], d;
-      cmp_momentum(s, P);
-      extra = d = cmp_momentum_drift(P, P0, F, t_sum, scale);
-      if (!(d <= r.drift)) r.drift = d;
-    }
-    if (ser) {
-      fprintf(ser, "%.9g,%.6g,%d,%.6g,%.6g,%.6g", s->t, (double)s->dt, s->stats.cg_iterations,
-              (double)s->stats.mean_div, (double)s->stats.max_div, (double)s->stats.max_speed);
-      if (sc == LOCK) fprintf(ser, ",%.9g,%.9g", extra, extra2);
-      if (sc == MOM) fprintf(ser, ",%.9g", extra);
-      fprintf(ser, "\n");
-    }
+    r.clock += isph_port_clock() - c0; /* completed steps only */
+    observe(o, sc, s, &cx, &r);
     if (sc == LOCK && r.travel_H >= o->lock_to && r.travel_surf_H >= o->lock_to) break; /* both windows closed */
     if (isph_port_clock() - t0 > o->budget) {
       r.outcome = RUN_TIMEOUT;
@@ -216,14 +239,14 @@ static void run_child(const options *o, scene sc, const char *op, int fd) {
     send(fd, &r);
   }
   if (sc == LOCK) {
-    fit_front(&q, q.bed, o, H, r.u_scale, r.travel_H, "bed", &r.fr, r.note, sizeof r.note);
-    fit_front(&q, q.surf, o, H, r.u_scale, r.travel_surf_H, "surface", &r.fr_surf, r.note, sizeof r.note);
+    fit_front(&cx.q, cx.q.bed, o, cx.H, r.u_scale, r.travel_H, "bed", &r.fr, r.note, sizeof r.note);
+    fit_front(&cx.q, cx.q.surf, o, cx.H, r.u_scale, r.travel_surf_H, "surface", &r.fr_surf, r.note, sizeof r.note);
   }
   send(fd, &r);
-  if (ser) fclose(ser);
-  free(q.t);
-  free(q.bed);
-  free(q.surf);
+  if (cx.ser) fclose(cx.ser);
+  free(cx.q.t);
+  free(cx.q.bed);
+  free(cx.q.surf);
   tu_sim_free(s);
 }
 
