@@ -22,8 +22,12 @@
  *    taken as virtual particles at P = 0, which adds
  *    a_inf = max(0, Abar_i - sum_j a_ij) to the diagonal, Abar_i being the
  *    row sum of a full lattice (PHYSICS §5.2 variant 1);
- *  - none: a closed box; the right-hand side is projected on zero mean and
- *    the pressure given zero mean (the constant is the null space).
+ *  - none: a closed box; the right-hand side is projected on zero mean, the
+ *    pressure of particle 0 is held at 0 (its row and column eliminated, as a
+ *    Dirichlet row) and the solution is then given zero mean. The constant is
+ *    the null space of the Neumann problem: without the pinned unknown, CG in
+ *    float drifts along it until p.Ap turns negative (a periodic box broke
+ *    down at step 24 in float).
  * In every case the matrix is symmetric positive (semi-)definite and CG
  * applies. */
 #include "isph/physics.h"
@@ -53,6 +57,7 @@ static void dirichlet_row(isph_sim *s, int i) {
 static void interior_row(isph_sim *s, int i, isph_real dt) {
   const isph_grid *g = &s->grid;
   const int explicit_fs = s->prm.free_surface == ISPH_FS_EXPLICIT;
+  const int pinned = s->prm.free_surface == ISPH_FS_NONE; /* column 0 eliminated */
   isph_real vi = s->m[i] / s->rho[i], diag = 0, sum_a = 0, qx, qy;
   long k, kd = g->row[i];
   for (k = g->row[i]; k < g->row[i + 1]; k++) {
@@ -69,7 +74,7 @@ static void interior_row(isph_sim *s, int i, isph_real dt) {
       continue;
     }
     diag += vi * a;
-    s->mat[k] = (explicit_fs && s->surface[j]) ? 0 : -vi * a;
+    s->mat[k] = (explicit_fs && s->surface[j]) || (pinned && j == 0) ? 0 : -vi * a;
   }
   if (s->prm.free_surface == ISPH_FS_IMPLICIT && s->divr[i] < s->prm.fs_implicit_limit) {
     isph_real deficit = s->lap_full / s->rho[i] - sum_a;
@@ -106,7 +111,10 @@ isph_status isph_ppe_solve(isph_sim *s, isph_real dt, isph_error *err) {
     if (s->prm.free_surface == ISPH_FS_EXPLICIT && s->surface[i]) dirichlet_row(s, i);
     else interior_row(s, i, dt);
   }
-  if (s->prm.free_surface == ISPH_FS_NONE) project_mean(s->rhs, nf);
+  if (s->prm.free_surface == ISPH_FS_NONE) {
+    project_mean(s->rhs, nf);
+    dirichlet_row(s, 0);
+  }
   A.n = nf;
   A.ncols = s->n;
   A.row = s->grid.row;

@@ -107,10 +107,7 @@ static void test_front_finder(void **state) {
 }
 
 static double budget_drift(const char *op, int steps) {
-  /* float: CG breaks down on this periodic box's PPE at the default tolerance
-   * (1.2e-5, from step 31 on; cases/taylor_green.case from step 24); the
-   * budget of a conservative operator does not depend on the tolerance */
-  const char *sets[2] = {NULL, "solver.tolerance=1e-4"};
+  const char *sets[1] = {NULL};
   char set[64];
   isph_params p;
   isph_sim *s;
@@ -118,7 +115,7 @@ static double budget_drift(const char *op, int steps) {
   int k;
   snprintf(set, sizeof set, "solver.pressure_gradient=%s", op);
   sets[0] = set;
-  assert_int_equal(tu_load_case("cases/momentum_tank.case", sets, ISPH_REAL_FLOAT ? 2 : 1, &p), 0);
+  assert_int_equal(tu_load_case("cases/momentum_tank.case", sets, 1, &p), 0);
   s = tu_sim_new(&p);
   assert_non_null(s);
   cmp_momentum(s, P0);

@@ -15,10 +15,10 @@
 /* Measured with gcc 12 -O2 on x86-64; equal with -O0, clang 14 (both precisions). */
 #if ISPH_REAL_FLOAT
 static const uint64_t golden[REGRESS_NCASES] = {UINT64_C(0xcad7e32ebb250088), UINT64_C(0x878b23d0c8062e96),
-                                                UINT64_C(0x75fa77e2b09f4112)};
+                                                UINT64_C(0xd0eef08e9b84f55a)};
 #else
 static const uint64_t golden[REGRESS_NCASES] = {UINT64_C(0xb9c9f9e23b1dd42b), UINT64_C(0x8e45a84b596de6af),
-                                                UINT64_C(0xd77c7b96bae2fea5)};
+                                                UINT64_C(0x754aa91531eaf50d)};
 #endif
 
 static void test_golden(void **state) {
