@@ -13,6 +13,8 @@
  * either position update). */
 #include "isph/physics.h"
 
+#define TAPER_STEPS 8
+
 static void extremes(const isph_sim *s, isph_real *umax2, isph_real *amax2, isph_real *pmax) {
   isph_real gx = s->prm.gravity[0] + s->prm.body_force[0];
   isph_real gy = s->prm.gravity[1] + s->prm.body_force[1];
@@ -49,11 +51,15 @@ isph_status isph_dt_next(isph_sim *s, isph_real *dt_out, isph_error *err) {
     dt = p->force_factor * isph_sqrt(h / isph_sqrt(amax2));
   if (pmax > 0 && p->pressure_factor * h / isph_sqrt(pmax) < dt) dt = p->pressure_factor * h / isph_sqrt(pmax);
   left = (isph_real)(p->t_end - s->t);
-  /* reach time.end in steps of at least half the limit: a sliver of a last
-   * step would divide the divergence and volume sources of the PPE by a tiny
-   * dt and kick the particles */
-  if (left > 0 && left < dt) dt = left;
-  else if (left > 0 && left < 2 * dt) dt = left / 2;
+  /* reach time.end in equal steps, tapered over the last TAPER_STEPS: the
+   * PPE's divergence and volume sources are divided by dt, so a sudden short
+   * step kicks the particles (a still tank showed 5e-4 m/s on a last step of
+   * half the size, against 3e-5 m/s before it) */
+  if (left > 0 && left < TAPER_STEPS * dt) {
+    isph_real n = (isph_real)(int)(left / dt);
+    if (n * dt < left) n += 1;
+    dt = left / n;
+  }
   if (!(dt >= p->dt_min))
     return isph_error_set(err, ISPH_E_DT,
                           "time step %g s fell below time.dt_min = %g s at step %ld, t = %.9g s "
