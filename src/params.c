@@ -73,6 +73,8 @@ static const isph_key keys[] = {
     POINTS("gauge", gauge, n_gauge, 1, "m", "x: water-level gauge"),
 
     REAL("scalar.rho", scalar_rho, 1000, 1e-3, 1e5, "kg/m^3", "density of the fluid at concentration C = 1"),
+    REAL("scalar.width", scalar_width, 0, 0, 1, "m",
+         "initial C ramps from 1 to 0 over this width across the edges of scalar.N that face other fluid (0: a step)"),
     REAL("scalar.diffusivity", diffusivity, 0, 0, 10, "m^2/s", "molecular diffusivity of C (seed eq. 2)"),
     REAL("scalar.schmidt_t", schmidt_t, 1.0, 0.01, 100, "-", "turbulent Schmidt number (eddy diffusivity nu_t / Sc_t)"),
     BOOL("sps.enabled", sps, 0, "Smagorinsky sub-particle-scale turbulence (seed eqs. 4-8)"),

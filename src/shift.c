@@ -6,7 +6,8 @@
  * (Lind et al. 2012 sec. 3.3). |dr| is capped at shift.max * dx. Velocities
  * are Taylor-corrected, u_i += (grad u)_i . dr_i (Xu et al. 2009 eq. 34),
  * with grad u by the difference form and walls at rest, and so is the
- * concentration (grad C over fluid neighbours: walls carry no C).
+ * concentration (grad C over fluid neighbours: walls carry no C), with the
+ * solute it gains or loses given back (conserve_solute).
  *
  * All displacements are computed from the unshifted state, then applied, so
  * the result does not depend on the particle order. The shifts are stored in
@@ -83,6 +84,27 @@ static void displacement(const isph_sim *s, int i, const shift_sums *a, isph_rea
   *sy = y;
 }
 
+/* The Taylor step of C is not conservative: sum m C would drift (4e-10 of it
+ * per second in a tank at rest, more in a flow). The change of solute it
+ * makes, dS = sum m (C_new - C), is taken back from the particles in
+ * proportion to the size of their own correction, |C_new - C| (a global
+ * conservation fixer, as semi-Lagrangian transport schemes use), so that
+ * sum m C stays constant to round-off; C is then kept in [0, 1]. */
+static void conserve_solute(isph_sim *s) {
+  isph_real ds = 0, w = 0;
+  int i, nf = s->n_fluid;
+  for (i = 0; i < nf; i++) {
+    isph_real d = s->rhs[i] - s->c[i];
+    ds += s->m[i] * d;
+    w += s->m[i] * isph_fabs(d);
+  }
+  if (!(w > 0)) return;
+  for (i = 0; i < nf; i++) {
+    isph_real cn = s->rhs[i] - ds * isph_fabs(s->rhs[i] - s->c[i]) / w;
+    s->rhs[i] = cn < 0 ? 0 : cn > 1 ? 1 : cn;
+  }
+}
+
 void isph_shift_apply(isph_sim *s, isph_real dt) {
   isph_real w_dx = isph_kernel_w(&s->kern, s->prm.dx);
   int i, nf = s->n_fluid;
@@ -101,6 +123,7 @@ void isph_shift_apply(isph_sim *s, isph_real dt) {
       s->rhs[i] = cn < a.cmin ? a.cmin : cn > a.cmax ? a.cmax : cn; /* rhs is free until the PPE */
     }
   }
+  if (s->c) conserve_solute(s);
   for (i = 0; i < nf; i++) {
     s->x[i] += s->us[i];
     s->y[i] += s->vs[i];

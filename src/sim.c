@@ -235,6 +235,55 @@ static isph_real wall_depth(const isph_params *p, int i, int j) {
   return (isph_sqrt(best2) - ISPH_R(0.5)) * p->dx;
 }
 
+/* ---- initial concentration ----------------------------------------------- */
+
+static int fluid_at(const isph_params *p, isph_real x, isph_real y) {
+  return in_any((const isph_real(*)[4])p->fluid, p->n_fluid, x, y) &&
+         !in_any((const isph_real(*)[4])p->wall, p->n_wall, x, y);
+}
+
+/* C = 3 s^2 - 2 s^3 of s = 1/2 + d / w, d the signed distance to the region's
+ * edge (positive inside), clamped to [0, 1]: a C1 ramp of width w centred on
+ * the edge (a polynomial in place of erf, which the core does not call). */
+static isph_real ramp(isph_real d, isph_real w) {
+  isph_real z = ISPH_R(0.5) + d / w;
+  if (z <= 0) return 0;
+  if (z >= 1) return 1;
+  return z * z * (3 - 2 * z);
+}
+
+/* Signed distance from (x, y) to the edges of rectangle r that face other
+ * fluid (an edge along a wall or the fluid's own boundary is no interface
+ * and is not smoothed); a large value when no such edge is near. */
+static isph_real interface_distance(const isph_params *p, const isph_real r[4], isph_real x, isph_real y) {
+  isph_real out = p->dx / 2, cx = x < r[0] ? r[0] : x > r[2] ? r[2] : x, cy = y < r[1] ? r[1] : y > r[3] ? r[3] : y;
+  isph_real d = ISPH_R(1e30);
+  if (!in_rect(r, x, y)) /* outside: the distance to the nearest point of the rectangle, negative */
+    return -isph_sqrt((x - cx) * (x - cx) + (y - cy) * (y - cy));
+  if (fluid_at(p, r[0] - out, y) && x - r[0] < d) d = x - r[0];
+  if (fluid_at(p, r[2] + out, y) && r[2] - x < d) d = r[2] - x;
+  if (fluid_at(p, x, r[1] - out) && y - r[1] < d) d = y - r[1];
+  if (fluid_at(p, x, r[3] + out) && r[3] - y < d) d = r[3] - y;
+  return d;
+}
+
+/* C at t = 0: 1 inside the scalar.N regions, 0 outside, or the ramp of width
+ * scalar.width across their interfaces (a diffuse interface of miscible
+ * fluids; a sharp step puts the density jump between two particle rows, and
+ * the pairs that straddle it off-centre force a tank at rest, README "Two
+ * fluids"). The largest value over the regions. */
+static isph_real initial_c(const isph_params *p, isph_real x, isph_real y) {
+  isph_real c = 0;
+  int k;
+  for (k = 0; k < p->n_scalar; k++) {
+    isph_real ck;
+    if (p->scalar_width <= 0) ck = in_rect(p->scalar[k], x, y) ? 1 : 0;
+    else ck = ramp(interface_distance(p, p->scalar[k], x, y), p->scalar_width);
+    if (ck > c) c = ck;
+  }
+  return c;
+}
+
 static void lay_out(isph_sim *s) {
   const isph_params *p = &s->prm;
   int nx, ny, i, j, kf = 0, kw = s->n_fluid;
@@ -250,10 +299,13 @@ static void lay_out(isph_sim *s) {
       if (c == 2) s->depth[k - s->n_fluid] = wall_depth(p, i, j);
       s->rho[k] = p->rho;
       s->m[k] = mass;
-      if (s->c && c == 1 && in_any((const isph_real(*)[4])p->scalar, p->n_scalar, s->x[k], s->y[k])) {
-        s->c[k] = 1;
-        s->rho[k] = p->scalar_rho;
-        s->m[k] = p->scalar_rho * p->dx * p->dx;
+      if (s->c && c == 1) {
+        isph_real ck = initial_c(p, s->x[k], s->y[k]);
+        if (ck > 0) { /* rho = rho_1 + (rho_2 - rho_1) C, mass fixed from here on (README "Two fluids") */
+          s->c[k] = ck;
+          s->rho[k] = ck == 1 ? p->scalar_rho : p->rho + (p->scalar_rho - p->rho) * ck;
+          s->m[k] = s->rho[k] * p->dx * p->dx;
+        }
       }
     }
 }

@@ -66,6 +66,7 @@ typedef struct isph_params {
   int n_gauge;
   /* scalar transport: concentration C in [0, 1], rho = rho + (scalar_rho - rho) C */
   isph_real scalar_rho;     /* density of the fluid at C = 1 [kg/m^3] */
+  isph_real scalar_width;   /* width of the initial C ramp across region edges [m] (0: a step) */
   isph_real diffusivity;    /* molecular diffusivity Gamma [m^2/s] */
   isph_real schmidt_t;      /* turbulent Schmidt number: eddy diffusivity nu_t / Sc_t */
   isph_real scalar[ISPH_MAX_RECTS][4]; /* x0 y0 x1 y1: C = 1 inside at t = 0 */
