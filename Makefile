@@ -44,7 +44,7 @@ BIN = $(BUILD)/isph
 
 TEST_SRC = $(sort $(wildcard tests/test_*.c))
 TEST_BIN = $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
-TEST_SUPPORT_OBJ = $(patsubst tests/%.c,$(BUILD)/tests/%.o,$(filter-out tests/test_%.c tests/bench_%.c tests/fingerprint.c tests/trace.c,$(wildcard tests/*.c)))
+TEST_SUPPORT_OBJ = $(patsubst tests/%.c,$(BUILD)/tests/%.o,$(filter-out tests/test_%.c tests/bench_%.c tests/fingerprint.c tests/trace.c tests/tradeoff.c,$(wildcard tests/*.c)))
 BENCH_SRC = $(sort $(wildcard tests/bench_*.c))
 BENCH_BIN = $(patsubst tests/%.c,$(BUILD)/tests/%,$(BENCH_SRC))
 
@@ -145,5 +145,7 @@ hashes: $(FINGERPRINT)
 # ---- targets kept beside their code -----------------------------------------
 # port/bare/bare.mk: make cross TARGET=cortex-m, make cross-run, make size
 # tests/fuzz.mk:     make fuzz FUZZ_SECONDS=N
+# tests/tradeoff.mk: make tradeoff (speed/accuracy study), make bench-models
 -include port/bare/bare.mk
 -include tests/fuzz.mk
+-include tests/tradeoff.mk

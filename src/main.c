@@ -182,9 +182,25 @@ static int load_case(const cli *c, isph_params *p, isph_error *err) {
   return st ? report(err) : 0;
 }
 
+/* Bytes per model: the arrays a model carves (sim.c names them), the rest
+ * is the single-fluid core. */
+typedef struct model_bytes {
+  size_t core, scalar, sps, kgc;
+} model_bytes;
+
 static void note_line(void *ctx, const char *what, size_t bytes) {
-  (void)ctx;
+  model_bytes *mb = ctx;
   printf("  %-34s %12lu bytes\n", what, (unsigned long)bytes);
+  if (!strcmp(what, "concentration")) mb->scalar += bytes;
+  else if (!strncmp(what, "SPS ", 4)) mb->sps += bytes;
+  else if (!strcmp(what, "kernel-gradient correction")) mb->kgc += bytes;
+  else mb->core += bytes;
+}
+
+static void model_line(const char *name, int used, int built, const char *macro, size_t bytes, size_t total) {
+  if (!built) printf("  %-34s compiled out (%s=0)\n", name, macro);
+  else if (!used) printf("  %-34s %12s (not used by this scene)\n", name, "0 bytes");
+  else printf("  %-34s %12lu bytes (%.1f %%)\n", name, (unsigned long)bytes, 100.0 * (double)bytes / (double)total);
 }
 
 /* isph_state_snapshot_bytes without a sim: it depends on the counts and on
@@ -206,6 +222,7 @@ static int cmd_info(const cli *c, const isph_params *p, isph_error *err) {
                              "sum (G3)", "Hu & Adams density-weighted (G5)", "modified density-weighted (G6)"};
   int nf, nw;
   size_t bytes;
+  model_bytes mb = {0, 0, 0, 0};
   isph_status st = isph_sim_count(p, &nf, &nw, err);
   if (st) return report(err);
   printf("case %s\n", c->case_file);
@@ -219,10 +236,17 @@ static int cmd_info(const cli *c, const isph_params *p, isph_error *err) {
   printf("capacities: neighbours %d per particle (capacity.neighbours), ISPH_MAX_PARTICLES=%d, "
          "ISPH_MAX_CELLS=%d\n", p->neighbours, ISPH_MAX_PARTICLES, ISPH_MAX_CELLS);
   printf("memory plan (one arena):\n");
-  st = isph_sim_plan(p, &bytes, note_line, NULL, err);
+  st = isph_sim_plan(p, &bytes, note_line, &mb, err);
   if (st) return report(err);
   printf("total: %lu bytes (%.2f MiB), %.1f bytes per particle\n", (unsigned long)bytes,
          (double)bytes / 1048576.0, (double)bytes / (double)(nf + nw));
+  printf("bytes per model:\n");
+  model_line("single-fluid ISPH core", 1, 1, "", mb.core, bytes);
+  model_line("pressure gradient G2+KGC", p->pressure_gradient == ISPH_PGRAD_DIFFERENCE_KGC, 1, "", mb.kgc, bytes);
+  model_line("two fluids (concentration)", p->n_scalar > 0, ISPH_WITH_MULTIFLUID, "ISPH_WITH_MULTIFLUID", mb.scalar,
+             bytes);
+  model_line("SPS turbulence", p->sps, ISPH_WITH_SPS, "ISPH_WITH_SPS", mb.sps, bytes);
+  model_line("porous media", 0, ISPH_WITH_POROUS, "ISPH_WITH_POROUS", 0, bytes);
   printf("isph run also keeps a copy of the state from the start of each step, for the last good state\n"
          "of a failed run: %lu bytes (%.1f %% of the arena)\n",
          (unsigned long)snapshot_bytes(p, nf, nw), 100.0 * (double)snapshot_bytes(p, nf, nw) / (double)bytes);

@@ -122,9 +122,33 @@ static isph_status check_rects(const isph_params *p, const char *file, isph_erro
   return ISPH_OK;
 }
 
+/* A scene that asks for a model this build was compiled without (config.h
+ * ISPH_WITH_*) is refused, naming the key and the switch. */
+static isph_status check_models(const isph_params *p, const char *file, isph_error *err) {
+#if !ISPH_WITH_MULTIFLUID
+  if (p->n_scalar > 0)
+    return isph_error_at(err, ISPH_E_INPUT, file, 0,
+                         "scalar.1: the two-fluid (concentration) model is compiled out of this build "
+                         "(ISPH_WITH_MULTIFLUID=0); rebuild without -DISPH_WITH_MULTIFLUID=0 or remove the "
+                         "scalar.N regions");
+#endif
+#if !ISPH_WITH_SPS
+  if (p->sps)
+    return isph_error_at(err, ISPH_E_INPUT, file, 0,
+                         "sps.enabled: the SPS turbulence model is compiled out of this build (ISPH_WITH_SPS=0); "
+                         "rebuild without -DISPH_WITH_SPS=0 or set sps.enabled = no");
+#endif
+  (void)p;
+  (void)file;
+  (void)err;
+  return ISPH_OK;
+}
+
 isph_status isph_params_check(const isph_params *p, const char *file, isph_error *err) {
   isph_real radius = isph_params_h(p) * isph_kernel_support_factor((isph_kernel_kind)p->kernel);
   int a;
+  isph_status st = check_models(p, file, err);
+  if (st) return st;
   if (p->domain[2] <= p->domain[0] || p->domain[3] <= p->domain[1])
     return isph_error_at(err, ISPH_E_INPUT, file, 0, "domain is empty (need x1 > x0 and y1 > y0)");
   if (p->n_fluid == 0)

@@ -1,7 +1,9 @@
 /* Explicit predictor of the projection (Cummins & Rudman 1999):
  * u* = u^n + dt (g + f + nu lap u), with the laminar viscous term
  * (nu lap u)_i = sum_j 4 nu m_j F_ij (u_i - u_j) / (rho_i + rho_j)
- * (Morris, Fox & Zhu 1997; Lo & Shao 2002), F_ij from the pair cache.
+ * (Morris, Fox & Zhu 1997; Lo & Shao 2002), F_ij from the pair cache,
+ * times sim.visc_scale: with it the term is exact for a quadratic velocity on
+ * the initial lattice (without it 1.2 % weak, sim.c full_lattice).
  *
  * No-slip walls after Morris, Fox & Zhu (1997): a wall particle at depth d_w
  * behind the wall face takes u_w = -(d_w / d_i) u_i, d_i the distance of the
@@ -29,7 +31,7 @@ void isph_predict(isph_sim *s, isph_real dt) {
   const isph_grid *g = &s->grid;
   isph_real fx = s->prm.gravity[0] + s->prm.body_force[0];
   isph_real fy = s->prm.gravity[1] + s->prm.body_force[1];
-  isph_real nu4 = 4 * s->prm.nu;
+  isph_real nu4 = 4 * s->prm.nu * s->visc_scale;
   int i;
   for (i = 0; i < s->n_fluid; i++) {
     isph_real lx = 0, ly = 0, nx, ny, sn = isph_sqrt(s->swx[i] * s->swx[i] + s->swy[i] * s->swy[i]);

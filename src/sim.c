@@ -93,11 +93,17 @@ static isph_status carve(isph_sim *s, isph_arena *a, isph_error *err) {
   TAKE(s->kind, n, "kind");
   TAKE(s->surface, n, "surface flag");
   TAKE(s->depth, n - nf, "wall depth");
+  /* model arrays, only for a scene that uses the model (and a build that has
+   * it: isph_params_check refuses the keys of a model compiled out) */
+#if ISPH_WITH_MULTIFLUID
   if (s->prm.n_scalar > 0) TAKE(s->c, n, "concentration");
+#endif
+#if ISPH_WITH_SPS
   if (s->prm.sps) {
     TAKE(s->nut, nf, "SPS eddy viscosity");
     TAKE(s->tau, 3 * (long)nf, "SPS stress");
   }
+#endif
   TAKE(s->us, n, "u*");
   TAKE(s->vs, n, "v*");
   TAKE(s->phi, n, "kernel sum");
@@ -266,15 +272,23 @@ static void lay_out(isph_sim *s) {
  *         quadrature; Wendland at h/dx = 1.3 gives 1.948 (kernel tests), so the
  *         Laplacians built on F_ij are 2.7 % weak on the particle lattice unless
  *         scaled by 2/divr (sim.lap_scale);
- *  phi  = sum_j dx^2 W_ij: the kernel sum, the volume source's reference. */
+ *  phi  = sum_j dx^2 W_ij: the kernel sum, the volume source's reference;
+ *  quad = -sum_j dx^2 (r_ij . grad W_ij) r_ij^2 / (r_ij^2 + eps^2): what the
+ *         Morris Laplacian 2 sum_j V_j (f_i - f_j) F_ij actually sees for the
+ *         quadratic f = r^2 (2 when exact). F_ij carries the eps^2 regulariser
+ *         and lap_scale = 2 / divr does not, so the scaled Laplacian is
+ *         quad / divr = 0.9885 of exact (Wendland, h/dx = 1.3): the viscous
+ *         term 1.2 % weak at every resolution, a floor under the Poiseuille
+ *         error (1.46 % at 40 across, slope 0.5). sim.visc_scale = divr / quad
+ *         removes it from the viscous term (predict.c). */
 typedef struct lattice_sums {
-  isph_real lap, divr, phi;
+  isph_real lap, divr, phi, quad;
 } lattice_sums;
 
 static lattice_sums full_lattice(const isph_kernel *k, isph_real dx) {
   int reach = (int)(k->support / dx) + 1, i, j;
   isph_real eps2 = ISPH_R(0.01) * k->h * k->h;
-  lattice_sums a = {0, 0, 0};
+  lattice_sums a = {0, 0, 0, 0};
   for (j = -reach; j <= reach; j++)
     for (i = -reach; i <= reach; i++) {
       isph_real rx = (isph_real)i * dx, ry = (isph_real)j * dx, r2 = rx * rx + ry * ry, r = isph_sqrt(r2);
@@ -282,6 +296,7 @@ static lattice_sums full_lattice(const isph_kernel *k, isph_real dx) {
       if (i == 0 && j == 0) continue;
       a.lap += dx * dx * isph_kernel_f(k, r) * r2 / (r2 + eps2);
       a.divr -= dx * dx * isph_kernel_f(k, r) * r2;
+      a.quad -= dx * dx * isph_kernel_f(k, r) * r2 * r2 / (r2 + eps2);
     }
   a.lap *= -2;
   return a;
@@ -300,6 +315,7 @@ isph_status isph_sim_init(isph_sim *s, const isph_params *prm, void *buf, size_t
   {
     lattice_sums full = full_lattice(&s->kern, prm->dx);
     s->lap_scale = 2 / full.divr;
+    s->visc_scale = full.divr / full.quad;
     s->lap_full = full.lap * s->lap_scale;
     s->phi_full = full.phi;
   }

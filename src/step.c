@@ -23,10 +23,14 @@ isph_status isph_step(isph_sim *s, isph_error *err) {
   if (st) return st;
   if (s->step > 0) isph_shift_apply(s, dt); /* the first step starts from the lattice */
   isph_pairs_update(s);
+#if ISPH_WITH_MULTIFLUID /* config.h: a build without the model has no code for it */
   isph_scalar_diffuse(s, dt);
+#endif
   isph_walls_extrapolate(s);
   isph_predict(s, dt);
+#if ISPH_WITH_SPS
   isph_sps_apply(s, dt);
+#endif
   st = isph_ppe_solve(s, dt, err);
   if (st) return st;
   isph_pgrad_correct_and_move(s, dt);

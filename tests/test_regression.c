@@ -12,13 +12,15 @@
 #include "isph/real.h"
 #include "regress.h"
 
-/* Measured with gcc 12 -O2 on x86-64; equal with -O0, clang 14 (both precisions). */
+/* Measured with gcc 12 -O2 on x86-64; equal with -O0, clang 14 (both precisions).
+ * Changed on purpose with the viscous term's lattice normalisation (sim.c
+ * visc_scale, predict.c): every case has viscosity. */
 #if ISPH_REAL_FLOAT
-static const uint64_t golden[REGRESS_NCASES] = {UINT64_C(0xcad7e32ebb250088), UINT64_C(0x878b23d0c8062e96),
-                                                UINT64_C(0x75fa77e2b09f4112)};
+static const uint64_t golden[REGRESS_NCASES] = {UINT64_C(0x8e3a60e51684f458), UINT64_C(0x77e2db285fea532b),
+                                                UINT64_C(0xd6c35fe2d868a8df)};
 #else
-static const uint64_t golden[REGRESS_NCASES] = {UINT64_C(0xb9c9f9e23b1dd42b), UINT64_C(0x8e45a84b596de6af),
-                                                UINT64_C(0xd77c7b96bae2fea5)};
+static const uint64_t golden[REGRESS_NCASES] = {UINT64_C(0xa29b4c3b27ca187a), UINT64_C(0xa10f7c94a3ea0591),
+                                                UINT64_C(0xb87b74c55bd613b8)};
 #endif
 
 static void test_golden(void **state) {

@@ -10,6 +10,7 @@
 
 #include "isph/physics.h"
 #include "testutil.h"
+#include "tradeoff_cases.h"
 
 #define CHECK_LE(value, limit, what)                                                     \
   do {                                                                                  \
@@ -122,8 +123,7 @@ static void test_dam_break(void **state) {
   assert_non_null(s);
   m0 = fluid_mass(s);
   for (r = 0; r < n && ref[2 * r] <= 3.0; r++) {
-    double T = ref[2 * r], Z = ref[2 * r + 1], front = -1, zs, ritter = 1 + sqrt(2.0) * T;
-    int i;
+    double T = ref[2 * r], Z = ref[2 * r + 1], front, zs, ritter = 1 + sqrt(2.0) * T;
     while (s->t < T / k) {
       isph_error err;
       if (isph_step(s, &err)) fail_msg("step %ld: %s", s->step, err.message);
@@ -131,8 +131,7 @@ static void test_dam_break(void **state) {
        * 100 eps where the precision cannot reach it (ppe.c) */
       if (!(s->stats.cg_residual <= p.cg_tolerance || s->stats.cg_residual <= 100 * ISPH_REAL_EPS)) failures++;
     }
-    for (i = 0; i < s->n_fluid; i++)
-      if (s->x[i] > front) front = s->x[i];
+    front = to_front(s); /* of the continuous water, not spray (tests/tradeoff_cases.h) */
     zs = (front + p.dx / 2) / a; /* leading edge: the particle's half spacing beyond its centre */
     printf("  T = %.3f: Z = %.3f, Martin & Moyce %.3f (%+.1f %%), Ritter bound %.3f\n", T, zs, Z,
            100 * (zs - Z) / Z, ritter);

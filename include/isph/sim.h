@@ -75,6 +75,8 @@ typedef struct isph_sim {
   isph_real phi_full; /* sum over a full lattice of dx^2 W: the volume source's reference */
   isph_real lap_scale; /* d / (div r of a full lattice): makes the SPH Laplacians exact for
                         * quadratic fields on the initial lattice (pairs.c scales F_ij by it) */
+  isph_real visc_scale; /* divr / quad of the full lattice (sim.c): the part of the eps^2 regulariser
+                         * of F_ij that lap_scale leaves in the viscous Laplacian (predict.c) */
   isph_stats stats;
 } isph_sim;
 

@@ -1,0 +1,32 @@
+/* A small SVG writer for log-log scatter panels (error against cost) with
+ * the Pareto front marked; no libraries (tests and drivers only). */
+#ifndef ISPH_SVGPLOT_H
+#define ISPH_SVGPLOT_H
+
+#include <stdio.h>
+
+/* Mark the Pareto front of n points (minimise both cost and err): front[i] =
+ * 1 when no other point has cost <= and err <= with one of them strictly
+ * smaller. Points with a NaN or non-positive value are never on it. Returns
+ * the number of front points. */
+int svg_pareto(const double *cost, const double *err, int n, int *front);
+
+typedef struct svg_point {
+  double x, y;  /* data (> 0; log axes) */
+  int group;    /* colour index 0..7 */
+  int front;    /* 1: on the Pareto front (ringed, joined by a staircase) */
+} svg_point;
+
+/* Open a document of w x h pixels (false on an I/O error). */
+int svg_begin(FILE *f, int w, int h);
+/* One panel at (x0, y0), w x h pixels: log-log axes spanning the data by
+ * whole decades, title, axis labels, the points, the front as a staircase,
+ * and dashed horizontal lines at the levels[nlevels] (labelled). */
+void svg_panel(FILE *f, double x0, double y0, double w, double h, const char *title, const char *xlabel,
+               const char *ylabel, const svg_point *pt, int n, const double *levels, int nlevels);
+/* A legend row of coloured dots with names[ngroups] at (x0, y0). */
+void svg_legend(FILE *f, double x0, double y0, const char *const *names, int ngroups);
+/* Close the document; returns 0, or -1 if any write failed. */
+int svg_end(FILE *f);
+
+#endif
