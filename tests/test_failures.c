@@ -166,7 +166,7 @@ static void test_particle_leaves(void **state) {
   s->x[i] = ISPH_R(0.1);
   s->y[i] = s->prm.domain[3] - ISPH_R(0.0001); /* just under the top, alone */
   s->u[i] = 0;
-  s->v[i] = 10; /* m/s: moves dt * 10 > 0.0001 m in the step */
+  s->v[i] = 5; /* m/s: moves dt * 5 > 0.0001 m in the step (below the 7.2 m/s speed bound of diag.c) */
   assert_int_equal(run_to(&f, 6, &err), ISPH_E_DOMAIN);
   expect_where(&err, 3, i);
   expect_text(err.message, "left the domain");
