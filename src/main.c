@@ -246,7 +246,8 @@ static int cmd_info(const cli *c, const isph_params *p, isph_error *err) {
   model_line("two fluids (concentration)", p->n_scalar > 0, ISPH_WITH_MULTIFLUID, "ISPH_WITH_MULTIFLUID", mb.scalar,
              bytes);
   model_line("SPS turbulence", p->sps, ISPH_WITH_SPS, "ISPH_WITH_SPS", mb.sps, bytes);
-  model_line("porous media", 0, ISPH_WITH_POROUS, "ISPH_WITH_POROUS", 0, bytes);
+  if (ISPH_WITH_POROUS) printf("  %-34s %12s (not written yet: issue 5)\n", "porous media", "0 bytes");
+  else model_line("porous media", 0, 0, "ISPH_WITH_POROUS", 0, bytes);
   printf("isph run also keeps a copy of the state from the start of each step, for the last good state\n"
          "of a failed run: %lu bytes (%.1f %% of the arena)\n",
          (unsigned long)snapshot_bytes(p, nf, nw), 100.0 * (double)snapshot_bytes(p, nf, nw) / (double)bytes);

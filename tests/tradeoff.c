@@ -30,6 +30,8 @@ static const char *group_name[NGROUPS] = {"Wendland, CG tolerance 1e-3 / 1e-5 / 
                                           "dt limits x 0.5", "dt limits x 2"};
 static const int levels_across[TO_NCASES][3] = {{10, 20, 40}, {25, 50, 100}, {20, 40, 80}, {20, 40, 80}};
 static const double targets[3] = {0.10, 0.03, 0.01};
+static const char *short_metric[TO_NCASES] = {"L2 error of u, steady", "L1 velocity error, t = 1 s",
+                                              "bed pressure error, t = 1 s", "worst surge-front error"};
 
 typedef struct run {
   to_setting st;
@@ -158,7 +160,7 @@ int main(int argc, char **argv) {
       pt[i].group = runs[c][i].group;
       pt[i].front = runs[c][i].front;
     }
-    snprintf(title, sizeof title, "%s: %s", to_cases[c].name, to_cases[c].metric);
+    snprintf(title, sizeof title, "%s: %s", to_cases[c].name, short_metric[c]);
     svg_panel(svg, (c % 2) * 480.0, (c / 2) * 360.0, 480, 360, title, "wall time of the run [s]", "relative error",
               pt, nruns[c], targets, 3);
   }

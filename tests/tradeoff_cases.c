@@ -14,11 +14,11 @@
 const to_case to_cases[TO_NCASES] = {
     {"poiseuille", "cases/poiseuille.case", "L2 error of u at steady state (t = 2 s)", "particles across the channel",
      20, 1e-3},
-    {"taylor_green", "cases/taylor_green.case", "L1 velocity error mean|u - u_ex| / mean|u_ex| at t = 1 s",
+    {"taylor_green", "cases/taylor_green.case", "L1 velocity error: mean abs(u - u_ex) / mean abs(u_ex) at t = 1 s",
      "particles across the box", 50, 1.0},
     {"hydrostatic", "cases/hydrostatic.case", "bed pressure error / (rho g H) at t = 1 s", "particles deep", 40,
      0.1},
-    {"dam_break", "cases/dam_break.case", "worst surge-front error vs Martin & Moyce (1952), T <= 2.9",
+    {"dam_break", "cases/dam_break.case", "worst surge-front error vs Martin & Moyce (1952), T < 2.9",
      "particles across the column", 40, 0.146},
 };
 
