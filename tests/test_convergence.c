@@ -12,12 +12,15 @@
  * Taylor-Green at t = 1 s: expected first order too (the projection is
  * first order in dt, dt follows h through the CFL and viscous limits, and
  * the shifting displaces particles by D grad C with D = A h |u| dt), but the
- * measured L1 error does not fall with dx (2.3 % at 25^2, 3.1 % at 50^2,
- * 2.5 % at 100^2): at 25^2 and 50^2 the time step is held by time.dt_max and
- * the viscous limit to about the same 0.007-0.01 s, and the error moves with
- * dt (50^2: 1.9 % at half the time step, 9 % at twice). Printed, not
- * asserted as an order; asserted: below 5 % at both resolutions, the level
- * the shifting holds (28 % without shifting). */
+ * measured L1 error does not fall with dx (2.3 % at 25^2, 3.9 % at 50^2,
+ * 1.5 % at 100^2): at 25^2 and 50^2 the time step is held by time.dt_max and
+ * the viscous limit to about the same 0.007-0.01 s, where the shifting cap
+ * shift.max = 0.05 dx per step binds, so the particles disorder and the
+ * error moves with dt (50^2: 1.5 % at half the time step, 9.9 % at twice);
+ * with the cap raised an amplitude excess that grows as dt shrinks takes
+ * over (README "Convergence order"). Printed, not asserted as an order;
+ * asserted: below 5 % at both resolutions, the level the shifting holds
+ * (37 % at 50^2 without shifting). */
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
