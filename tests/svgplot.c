@@ -15,8 +15,9 @@ int svg_pareto(const double *cost, const double *err, int n, int *front) {
   for (i = 0; i < n; i++) {
     front[i] = usable(cost[i], err[i]);
     for (j = 0; front[i] && j < n; j++)
-      if (j != i && usable(cost[j], err[j]) && cost[j] <= cost[i] && err[j] <= err[i] &&
-          (cost[j] < cost[i] || err[j] < err[i]))
+      if (j != i && usable(cost[j], err[j]) &&
+          ((cost[j] < cost[i] && err[j] <= err[i] * (1 + SVG_ERR_EQUAL)) ||
+           (cost[j] <= cost[i] && err[j] < err[i] / (1 + SVG_ERR_EQUAL))))
         front[i] = 0;
     count += front[i];
   }

@@ -5,10 +5,15 @@
 
 #include <stdio.h>
 
+/* Errors within this relative distance count as equal on the front (the
+ * same run at another CG tolerance differs in the last digits only). */
+#define SVG_ERR_EQUAL 1e-3
+
 /* Mark the Pareto front of n points (minimise both cost and err): front[i] =
- * 1 when no other point has cost <= and err <= with one of them strictly
- * smaller. Points with a NaN or non-positive value are never on it. Returns
- * the number of front points. */
+ * 1 unless another point is cheaper with an error no larger (within
+ * SVG_ERR_EQUAL), or no dearer with a smaller error (beyond it). Points with
+ * a NaN or non-positive value are never on it. Returns the number of front
+ * points. */
 int svg_pareto(const double *cost, const double *err, int n, int *front);
 
 typedef struct svg_point {

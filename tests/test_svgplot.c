@@ -12,12 +12,14 @@
 
 /* (cost, err): the front is the staircase of the non-dominated points. */
 static void test_pareto(void **state) {
-  const double cost[7] = {1, 2, 3, 4, 2, 5, NAN}, err[7] = {0.5, 0.2, 0.3, 0.1, 0.2, 0.1, 0.01};
-  const int expect[7] = {1, 1, 0, 1, 1, 0, 0}; /* 3 is beaten by 2; 5 by 4; 6 has no cost; 1 and 4 tie */
-  int front[7], i, n;
+  const double cost[8] = {1, 2, 3, 4, 2, 5, NAN, 4.5}, err[8] = {0.5, 0.2, 0.3, 0.1, 0.2, 0.1, 0.01, 0.09999};
+  /* 3 is beaten by 2; 5 by 4; 6 has no cost; 1 and 4 tie; 7 is dearer than 4 for an error equal
+   * within SVG_ERR_EQUAL */
+  const int expect[8] = {1, 1, 0, 1, 1, 0, 0, 0};
+  int front[8], i, n;
   (void)state;
-  n = svg_pareto(cost, err, 7, front);
-  for (i = 0; i < 7; i++) assert_int_equal(front[i], expect[i]);
+  n = svg_pareto(cost, err, 8, front);
+  for (i = 0; i < 8; i++) assert_int_equal(front[i], expect[i]);
   assert_int_equal(n, 4);
 }
 
