@@ -136,6 +136,9 @@ static void test_density_ratio(void **state) {
   };
   size_t k;
   (void)state;
+#if !ISPH_WITH_MULTIFLUID
+  skip(); /* the two-fluid model is compiled out of this build */
+#endif
   for (k = 0; k < sizeof e / sizeof e[0]; k++) run_extreme(&e[k]);
 }
 
@@ -202,10 +205,38 @@ static void test_refusals(void **state) {
   run_refused(&cfl, ISPH_E_NUMERIC, "blowing up");
 }
 
+/* A scene asking for a model the build compiled out (config.h ISPH_WITH_*)
+ * is refused by isph_params_check with the key and the switch; in a full
+ * build the same scene checks. */
+static void test_models_compiled_out(void **state) {
+  static const char *sets[][2] = {{"scalar.1=0 0 0.5 0.5", "ISPH_WITH_MULTIFLUID"}, {"sps.enabled=yes", "ISPH_WITH_SPS"}};
+  static const int built[2] = {ISPH_WITH_MULTIFLUID, ISPH_WITH_SPS};
+  int nkeys, k;
+  const isph_key *keys = isph_params_keys(&nkeys);
+  (void)state;
+  for (k = 0; k < 2; k++) {
+    isph_params p;
+    isph_error err;
+    isph_status st;
+    isph_params_defaults(&p);
+    isph_error_clear(&err);
+    assert_int_equal(isph_case_set(keys, nkeys, &p, "fluid.1=0 0 1 1", &err), ISPH_OK);
+    assert_int_equal(isph_case_set(keys, nkeys, &p, sets[k][0], &err), ISPH_OK);
+    st = isph_params_check(&p, "test", &err);
+    printf("  %-22s %s\n", sets[k][0], st ? err.message : "accepted (model compiled in)");
+    if (built[k]) assert_int_equal(st, ISPH_OK);
+    else {
+      assert_int_equal(st, ISPH_E_INPUT);
+      assert_non_null(strstr(err.message, sets[k][1]));
+    }
+  }
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_density_ratio), cmocka_unit_test(test_viscosity), cmocka_unit_test(test_cfl),
       cmocka_unit_test(test_resolution),    cmocka_unit_test(test_geometry),  cmocka_unit_test(test_refusals),
+      cmocka_unit_test(test_models_compiled_out),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -17,6 +17,7 @@
 #include <cmocka.h>
 
 #include "fuzz_case.h"
+#include "isph/config.h"
 
 typedef struct input {
   const char *what;
@@ -106,7 +107,11 @@ static void test_seed_corpus(void **state) {
     {
       int got = fuzz_case_run(buf, len);
       printf("  stage %d  %s\n", got, path);
+#if ISPH_WITH_MULTIFLUID && ISPH_WITH_SPS
       assert_true(got >= FUZZ_SETUP_FAILED); /* parsed and checked */
+#else
+      assert_true(got >= FUZZ_CHECK_FAILED); /* parsed; a model compiled out is refused at the check */
+#endif
     }
     free(buf);
     seen++;
