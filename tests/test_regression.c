@@ -12,13 +12,16 @@
 #include "isph/real.h"
 #include "regress.h"
 
-/* Measured with gcc 12 -O2 on x86-64; equal with -O0, clang 14 (both precisions). */
+/* Measured with gcc 12 -O2 on x86-64; equal with -O0, clang 14 (both precisions).
+ * Changed on purpose with the viscous term's lattice normalisation (sim.c
+ * visc_scale, predict.c): every case has viscosity; the Poiseuille channel's
+ * also with the pinned pressure of closed boxes (ppe.c). */
 #if ISPH_REAL_FLOAT
-static const uint64_t golden[REGRESS_NCASES] = {UINT64_C(0xcad7e32ebb250088), UINT64_C(0x878b23d0c8062e96),
-                                                UINT64_C(0xd0eef08e9b84f55a)};
+static const uint64_t golden[REGRESS_NCASES] = {UINT64_C(0x8e3a60e51684f458), UINT64_C(0x77e2db285fea532b),
+                                                UINT64_C(0xcb694c615ac5def2)};
 #else
-static const uint64_t golden[REGRESS_NCASES] = {UINT64_C(0xb9c9f9e23b1dd42b), UINT64_C(0x8e45a84b596de6af),
-                                                UINT64_C(0x754aa91531eaf50d)};
+static const uint64_t golden[REGRESS_NCASES] = {UINT64_C(0xa29b4c3b27ca187a), UINT64_C(0xa10f7c94a3ea0591),
+                                                UINT64_C(0xf0d51f585fb48848)};
 #endif
 
 static void test_golden(void **state) {
