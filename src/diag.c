@@ -12,7 +12,7 @@ static isph_real divergence(const isph_sim *s, int i) {
     int j = g->col[k];
     isph_real vj;
     if (j >= s->n_fluid) continue; /* walls as in the PPE (ppe.c) */
-    vj = s->m[j] / s->rho[j];
+    vj = isph_sim_volume(s, j);
     d += vj * ((s->u[j] - s->u[i]) * s->pgx[k] + (s->v[j] - s->v[i]) * s->pgy[k]);
   }
   return d;

@@ -81,7 +81,7 @@ static void row(isph_sim *s, int i, isph_real eps2, isph_real rmax2) {
     isph_real dx, dy, r2, r, f, vj, gx, gy, lf;
     isph_grid_delta(g, s->x[i], s->y[i], s->x[j], s->y[j], &dx, &dy);
     r2 = dx * dx + dy * dy;
-    vj = s->m[j] / s->rho[j];
+    vj = isph_sim_volume(s, j);
     if (j == i || r2 >= rmax2) {
       s->pgx[k] = s->pgy[k] = s->plf[k] = 0;
       if (j == i) a.phi += vj * isph_kernel_w(&s->kern, 0);
@@ -123,6 +123,7 @@ void isph_pairs_wall_gradient(const isph_sim *s, int i, isph_real dt, isph_real 
     ty = (s->vs[i] - s->v[i]) / dt;
   }
   un = (s->us[i] * sx + s->vs[i] * sy) / (s2 * dt);
+  if (ISPH_SIM_POROUS(s)) un /= isph_sim_mobility(s, i); /* u^{n+1} = u** - dt mu grad P / rho */
   tn = (tx * sx + ty * sy) / s2;
   *qx = un * sx + tx - tn * sx;
   *qy = un * sy + ty - tn * sy;

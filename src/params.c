@@ -69,12 +69,22 @@ static const isph_key keys[] = {
     RECTS("fluid", fluid, n_fluid, "m", "x0 y0 x1 y1: rectangle filled with fluid particles"),
     RECTS("wall", wall, n_wall, "m", "x0 y0 x1 y1: solid rectangle filled with wall particles"),
     RECTS("scalar", scalar, n_scalar, "m", "x0 y0 x1 y1: concentration C = 1 here at t = 0 (makes the scene two-fluid)"),
+    {"porous", ISPH_KEY_REALS, P(porous), ISPH_POROUS_NCOMP, ISPH_MAX_RECTS, sizeof(isph_real[ISPH_POROUS_NCOMP]),
+     P(n_porous), {0, 0, 0, 0}, -1e6, 1e6, "x0|y0|x1|y1|porosity|d50|alpha;ISPH_MAX_RECTS", "m (rectangle, d50)",
+     "porous zone: rectangle [m], porosity eta in (0, 1], mean grain diameter d50 [m], alpha of the "
+     "permeability law [-] (makes the scene porous)"},
     POINTS("probe", probe, n_probe, 2, "m", "x y: pressure probe"),
     POINTS("gauge", gauge, n_gauge, 1, "m", "x: water-level gauge"),
 
     REAL("scalar.rho", scalar_rho, 1000, 1e-3, 1e5, "kg/m^3", "density of the fluid at concentration C = 1"),
     REAL("scalar.diffusivity", diffusivity, 0, 0, 10, "m^2/s", "molecular diffusivity of C (seed eq. 2)"),
     REAL("scalar.schmidt_t", schmidt_t, 1.0, 0.01, 100, "-", "turbulent Schmidt number (eddy diffusivity nu_t / Sc_t)"),
+    REAL("porous.width", porous_width, 2.0, 0, 20, "h",
+         "width of the smoothed porosity transition across a zone's edge, in smoothing lengths (0: a step)"),
+    ENUM("porous.permeability", permeability, 0, "seed|kozeny_carman",
+         "permeability law: K = eta^n d50^2 / (alpha (1 - eta)^2) with n = 2 (seed eq. 3) or 3 (Kozeny-Carman)"),
+    BOOL("porous.forchheimer", forchheimer, 1,
+         "quadratic Forchheimer drag F_ch eta |u_d| u_d / sqrt(K), F_ch = 1.75 / sqrt(150 eta^3) (seed eq. 3)"),
     BOOL("sps.enabled", sps, 0, "Smagorinsky sub-particle-scale turbulence (seed eqs. 4-8)"),
     REAL("sps.cs", sps_cs, 0.15, 0, 1, "-", "Smagorinsky constant C_s"),
     REAL("sps.cv", sps_cv, 0.08, 0, 1, "-", "C_nu of the SPS kinetic energy"),
@@ -113,6 +123,27 @@ static isph_status check_rects(const isph_params *p, const char *file, isph_erro
     if (!inside(p->domain, p->fluid[i]))
       return isph_error_at(err, ISPH_E_INPUT, file, 0, "fluid.%d is not inside the domain", i + 1);
   }
+  for (i = 0; i < p->n_porous; i++) {
+    const isph_real *z = p->porous[i];
+    if (z[2] <= z[0] || z[3] <= z[1])
+      return isph_error_at(err, ISPH_E_INPUT, file, 0, "porous.%d is empty (need x1 > x0 and y1 > y0)", i + 1);
+    if (!(z[4] > 0 && z[4] <= 1))
+      return isph_error_at(err, ISPH_E_INPUT, file, 0, "porous.%d: porosity %g must be in (0, 1]", i + 1,
+                           (double)z[4]);
+    if (!(z[5] > 0) || !(z[6] > 0))
+      return isph_error_at(err, ISPH_E_INPUT, file, 0, "porous.%d: d50 (%g m) and alpha (%g) must be positive",
+                           i + 1, (double)z[5], (double)z[6]);
+  }
+  if (p->n_porous > 0 && p->pressure_gradient != ISPH_PGRAD_DIFFERENCE &&
+      p->pressure_gradient != ISPH_PGRAD_DIFFERENCE_KGC && p->pressure_gradient != ISPH_PGRAD_DENSITY_WEIGHTED)
+    return isph_error_at(err, ISPH_E_INPUT, file, 0,
+                         "porous.1: solver.pressure_gradient must be difference, difference_kgc or "
+                         "density_weighted in a porous scene (the others carry no porosity)");
+#if !ISPH_WITH_POROUS
+  if (p->n_porous > 0)
+    return isph_error_at(err, ISPH_E_INPUT, file, 0,
+                         "porous.1: this build has no porous model (rebuild with -DISPH_WITH_POROUS=1)");
+#endif
   for (i = 0; i < p->n_wall; i++) {
     if (p->wall[i][2] <= p->wall[i][0] || p->wall[i][3] <= p->wall[i][1])
       return isph_error_at(err, ISPH_E_INPUT, file, 0, "wall.%d is empty (need x1 > x0 and y1 > y0)", i + 1);

@@ -21,6 +21,7 @@
  * Then u^{n+1} = u* - dt (grad P)_i / rho_i and
  * x^{n+1} = x^n + dt (u^n + u^{n+1}) / 2 (PySPH ISPHStep). */
 #include "isph/physics.h"
+#include "isph/porous.h"
 
 typedef struct grad {
   isph_real x, y;
@@ -55,7 +56,7 @@ static grad difference(const isph_sim *s, int i, int complete, isph_real dt, gra
     int j = g->col[k];
     isph_real vj, dp;
     if (j >= s->n_fluid) continue; /* walls: G_i q_i */
-    vj = s->m[j] / s->rho[j];
+    vj = isph_sim_volume(s, j);
     /* the pair's pressure step taken with the PPE's mobility, (grad P / rho)_i =
      * sum_j V_j kbar_ij (P_j - P_i) grad W_ij, kbar_ij = 2 / (rho_i + rho_j)
      * (ppe.c; Cleary & Monaghan 1999), written here as rho_i kbar_ij (P_j - P_i)
@@ -130,9 +131,16 @@ static grad symmetric(const isph_sim *s, int i, isph_real dt, grad *fluid) {
  * Walls (ghost density rho_i, volume taken as V_i) add 2 P_i S_i / rho_i + G_i q_i
  * as for G1. */
 static isph_real pair_weight(const isph_sim *s, int kind, int i, int j) {
-  isph_real ri = s->rho[i], rj = s->rho[j], vi = s->m[i] / ri, vj = s->m[j] / rj, pt;
+  isph_real ri = s->rho[i], rj = s->rho[j], vi, vj, pt;
   if (kind == ISPH_PGRAD_SUM) return s->m[i] * s->m[j] * (s->p[i] + s->p[j]) / (ri * rj);
   pt = (rj * s->p[i] + ri * s->p[j]) / (ri + rj);
+  if (kind == ISPH_PGRAD_DENSITY_WEIGHTED && ISPH_SIM_POROUS(s)) { /* G6 */
+    vi = isph_sim_volume(s, i);
+    vj = isph_sim_volume(s, j);
+    return s->eta[i] * s->eta[j] * (vi * vi + vj * vj) * pt;
+  }
+  vi = s->m[i] / ri;
+  vj = s->m[j] / rj;
   return (vi * vi + vj * vj) * pt; /* G5; G6 with eta_i = eta_j = 1 */
 }
 
@@ -151,6 +159,10 @@ static grad conservative(const isph_sim *s, int kind, int i, isph_real dt, grad 
   }
   sx /= s->m[i];
   sy /= s->m[i];
+  if (kind == ISPH_PGRAD_DENSITY_WEIGHTED && ISPH_SIM_POROUS(s)) { /* G6 is -(eta/rho) grad P: per unit eta_i */
+    sx /= s->eta[i];
+    sy /= s->eta[i];
+  }
   fluid->x = sx;
   fluid->y = sy;
   a.x = -sx - 2 * s->p[i] / s->rho[i] * s->swx[i] - w.x;
@@ -179,6 +191,11 @@ void isph_pgrad_accel(const isph_sim *s, isph_real dt, isph_real *ax, isph_real 
   int i;
   for (i = 0; i < s->n_fluid; i++) {
     grad fluid, a = operator_accel(s, i, dt, &fluid);
+    if (ISPH_SIM_POROUS(s)) { /* -(mu/rho) grad P, mu = eta d (seed eq. 1b, drag folded in) */
+      isph_real mu = isph_sim_mobility(s, i);
+      a.x *= mu;
+      a.y *= mu;
+    }
     ax[i] = a.x;
     ay[i] = a.y;
   }
@@ -199,6 +216,11 @@ void isph_pgrad_correct_and_move(isph_sim *s, isph_real dt) {
   for (i = 0; i < nf; i++) {
     grad fluid;
     grad a = operator_accel(s, i, dt, &fluid);
+    if (ISPH_SIM_POROUS(s)) { /* -(mu/rho) grad P, mu = eta d (seed eq. 1b, drag folded in) */
+      isph_real mu = isph_sim_mobility(s, i);
+      a.x *= mu;
+      a.y *= mu;
+    }
     s->ax[i] = a.x;
     s->ay[i] = a.y;
     /* grad P for the walls' ghosts of the next step: the fluid's own estimate
@@ -210,8 +232,13 @@ void isph_pgrad_correct_and_move(isph_sim *s, isph_real dt) {
     isph_real un = s->us[i] + dt * s->ax[i], vn = s->vs[i] + dt * s->ay[i];
     s->ax[i] = (un - s->u[i]) / dt; /* total acceleration, for the next dt */
     s->ay[i] = (vn - s->v[i]) / dt;
-    s->x[i] += dt * un;
-    s->y[i] += dt * vn;
+    if (ISPH_SIM_POROUS(s)) { /* with the seepage velocity u_d / eta (PHYSICS §2.2 step 10, eta^n) */
+      s->x[i] += dt * un / s->eta[i];
+      s->y[i] += dt * vn / s->eta[i];
+    } else {
+      s->x[i] += dt * un;
+      s->y[i] += dt * vn;
+    }
     s->u[i] = un;
     s->v[i] = vn;
     if (g->periodic[0]) s->x[i] = wrap(s->x[i], g->lo[0], g->length[0]);

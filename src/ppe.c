@@ -27,19 +27,49 @@
  * In every case the matrix is symmetric positive (semi-)definite and CG
  * applies. */
 #include "isph/physics.h"
+#include "isph/porous.h"
 
-static isph_real divergence(const isph_sim *s, int i) {
+static isph_real divergence(const isph_sim *s, int i, isph_real dt) {
   const isph_grid *g = &s->grid;
   isph_real d = 0;
   long k;
+  if (ISPH_SIM_POROUS(s)) { /* without the gravity part dt mu g of u** (see porous_gravity) */
+    isph_real gx = dt * s->prm.gravity[0], gy = dt * s->prm.gravity[1], mi = isph_sim_mobility(s, i);
+    for (k = g->row[i]; k < g->row[i + 1]; k++) {
+      int j = g->col[k];
+      isph_real dm;
+      if (j >= s->n_fluid) continue;
+      dm = isph_sim_mobility(s, j) - mi;
+      d += isph_sim_volume(s, j) *
+           ((s->us[j] - s->us[i] - dm * gx) * s->pgx[k] + (s->vs[j] - s->vs[i] - dm * gy) * s->pgy[k]);
+    }
+    return d;
+  }
   for (k = g->row[i]; k < g->row[i + 1]; k++) {
     int j = g->col[k];
     isph_real vj;
     if (j >= s->n_fluid) continue;
-    vj = s->m[j] / s->rho[j];
+    vj = isph_sim_volume(s, j);
     d += vj * ((s->us[j] - s->us[i]) * s->pgx[k] + (s->vs[j] - s->vs[i]) * s->pgy[k]);
   }
   return d;
+}
+
+/* In a porous scene gravity enters u** as dt mu_i g, mu = eta d, which is not
+ * uniform across a porous interface. The divergence of its varying part is
+ * taken in the Laplacian's own form,
+ *   -div((k - k_i) rho g)_i ~ sum_j (a_ij - a0_ij) rhobar_ij g . (r_i - r_j),
+ * a0_ij = -2 V_j k_i F_ij the coefficient at the particle's own mobility
+ * k_i = mu_i / rho_i (the uniform part is the walls' and the surface's
+ * business, as without porosity), so that the hydrostatic pressure
+ * (grad P = rho g) solves the PPE exactly on the lattice and a porous layer at
+ * rest stays at rest. With the difference form for all of it the two
+ * discretisations of div(eta g) disagree on the interface rows and drive a
+ * flow. Returns the pair's part of -div(gravity part of u**)_i / dt. */
+static isph_real porous_gravity(const isph_sim *s, int i, int j, long k, isph_real a) {
+  isph_real dx, dy, a0 = -2 * isph_sim_volume(s, j) * (isph_sim_mobility(s, i) / s->rho[i]) * s->plf[k];
+  isph_grid_delta(&s->grid, s->x[i], s->y[i], s->x[j], s->y[j], &dx, &dy);
+  return (a - a0) * (s->rho[i] + s->rho[j]) / 2 * (s->prm.gravity[0] * dx + s->prm.gravity[1] * dy);
 }
 
 static void dirichlet_row(isph_sim *s, int i) {
@@ -50,10 +80,19 @@ static void dirichlet_row(isph_sim *s, int i) {
   s->p[i] = 0;
 }
 
+/* Pair coefficient kbar_ij: 2 / (rho_i + rho_j), the harmonic mean of 1/rho;
+ * in a porous scene the harmonic mean of the mobilities eta d / rho
+ * (porous.c), which keeps the normal flux continuous across a diffuse porous
+ * interface (PHYSICS §3.1). */
+static isph_real pair_mobility(const isph_sim *s, int i, int j) {
+  if (ISPH_SIM_POROUS(s)) return isph_porous_pair_mobility(s, i, j);
+  return 2 / (s->rho[i] + s->rho[j]);
+}
+
 static void interior_row(isph_sim *s, int i, isph_real dt) {
   const isph_grid *g = &s->grid;
   const int explicit_fs = s->prm.free_surface == ISPH_FS_EXPLICIT;
-  isph_real vi = s->m[i] / s->rho[i], diag = 0, sum_a = 0, qx, qy;
+  isph_real vi = isph_sim_volume(s, i), diag = 0, sum_a = 0, qx, qy, grav = 0;
   long k, kd = g->row[i];
   for (k = g->row[i]; k < g->row[i + 1]; k++) {
     int j = g->col[k];
@@ -62,17 +101,18 @@ static void interior_row(isph_sim *s, int i, isph_real dt) {
       kd = k;
       continue;
     }
-    a = -2 * (s->m[j] / s->rho[j]) * (2 / (s->rho[i] + s->rho[j])) * s->plf[k];
+    a = -2 * isph_sim_volume(s, j) * pair_mobility(s, i, j) * s->plf[k];
     sum_a += a;
     if (j >= s->n_fluid) { /* wall: no unknown, see H_i */
       s->mat[k] = 0;
       continue;
     }
     diag += vi * a;
+    if (ISPH_SIM_POROUS(s)) grav += porous_gravity(s, i, j, k, a);
     s->mat[k] = (explicit_fs && s->surface[j]) ? 0 : -vi * a;
   }
   if (s->prm.free_surface == ISPH_FS_IMPLICIT && s->divr[i] < s->prm.fs_implicit_limit) {
-    isph_real deficit = s->lap_full / s->rho[i] - sum_a;
+    isph_real deficit = s->lap_full * (ISPH_SIM_POROUS(s) ? isph_sim_mobility(s, i) / s->rho[i] : 1 / s->rho[i]) - sum_a;
     if (deficit > 0) diag += vi * deficit;
   }
   if (!(diag > 0)) { /* no fluid neighbour (a drop among walls): nothing holds P */
@@ -81,7 +121,17 @@ static void interior_row(isph_sim *s, int i, isph_real dt) {
   }
   s->mat[kd] = diag;
   isph_pairs_wall_gradient(s, i, dt, &qx, &qy);
-  s->rhs[i] = vi * (-divergence(s, i) / dt + qx * s->hwx[i] + qy * s->hwy[i]);
+  if (ISPH_SIM_POROUS(s)) { /* the wall ghosts carry mu_i q_i (pairs.c); the volume source
+                             * moves particles by dt^2 grad P / (rho (1 + dt c)), eta_i times
+                             * less than the mobility says */
+    isph_real mu = isph_sim_mobility(s, i);
+    s->rhs[i] = vi * (-divergence(s, i, dt) / dt + grav + mu * (qx * s->hwx[i] + qy * s->hwy[i]));
+    if (s->divr[i] >= s->prm.fs_implicit_limit)
+      s->rhs[i] += vi * s->eta[i] * s->prm.volume_relaxation * (s->phi[i] - s->phi_full) /
+                   (s->phi_full * dt * dt);
+    return;
+  }
+  s->rhs[i] = vi * (-divergence(s, i, dt) / dt + qx * s->hwx[i] + qy * s->hwy[i]);
   if (s->divr[i] >= s->prm.fs_implicit_limit) /* full support: volume source */
     s->rhs[i] += vi * s->prm.volume_relaxation * (s->phi[i] - s->phi_full) / (s->phi_full * dt * dt);
 }

@@ -38,7 +38,9 @@ void isph_predict(isph_sim *s, isph_real dt) {
     ny = sn > 0 ? -s->swy[i] / sn : 0;
     for (k = g->row[i]; k < g->row[i + 1]; k++) {
       int j = g->col[k];
-      isph_real c = s->m[j] * s->plf[k] / (s->rho[i] + s->rho[j]);
+      /* porous: m_j / eta_j, the fluid mass per bulk volume V_j rho_j (PHYSICS §8.3 on u_d) */
+      isph_real mj = ISPH_SIM_POROUS(s) ? s->m[j] / s->eta[j] : s->m[j];
+      isph_real c = mj * s->plf[k] / (s->rho[i] + s->rho[j]);
       if (j < s->n_fluid) {
         lx += c * (s->u[i] - s->u[j]);
         ly += c * (s->v[i] - s->v[j]);
@@ -47,6 +49,11 @@ void isph_predict(isph_sim *s, isph_real dt) {
         lx += c * b * s->u[i];
         ly += c * b * s->v[i];
       }
+    }
+    if (ISPH_SIM_POROUS(s)) { /* seed eq. (1b): eta g; the body force drives u_d as it is (README) */
+      s->us[i] = s->u[i] + dt * (s->eta[i] * s->prm.gravity[0] + s->prm.body_force[0] + nu4 * lx);
+      s->vs[i] = s->v[i] + dt * (s->eta[i] * s->prm.gravity[1] + s->prm.body_force[1] + nu4 * ly);
+      continue;
     }
     s->us[i] = s->u[i] + dt * (fx + nu4 * lx);
     s->vs[i] = s->v[i] + dt * (fy + nu4 * ly);

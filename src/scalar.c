@@ -33,7 +33,10 @@ void isph_scalar_diffuse(isph_sim *s, isph_real dt) {
     for (k = g->row[i]; k < g->row[i + 1]; k++) {
       int j = g->col[k];
       if (j >= nf || j == i) continue;
-      sum += s->m[j] / (ri * s->rho[j]) * (gi + s->rho[j] * gamma_eff(s, j)) * (s->c[i] - s->c[j]) * s->plf[k];
+      isph_real w = s->m[j] / (ri * s->rho[j]);
+      /* porous: V_j for m_j / rho_j with a symmetric pair weight, 1 / sqrt(eta_i eta_j) (PHYSICS §8.1) */
+      if (ISPH_SIM_POROUS(s)) w /= isph_sqrt(s->eta[i] * s->eta[j]);
+      sum += w * (gi + s->rho[j] * gamma_eff(s, j)) * (s->c[i] - s->c[j]) * s->plf[k];
     }
     s->us[i] = sum;
   }

@@ -38,7 +38,7 @@ static shift_sums sums(const isph_sim *s, int i, isph_real w_dx) {
     if (r2 >= rmax2) continue;
     r = isph_sqrt(r2);
     f = isph_kernel_f(&s->kern, r);
-    vj = s->m[j] / s->rho[j];
+    vj = isph_sim_volume(s, j);
     ratio = isph_kernel_w(&s->kern, r) / w_dx;
     ratio *= ratio;
     t = vj * f * (1 + TENSILE_R * ratio * ratio);
@@ -63,6 +63,7 @@ static shift_sums sums(const isph_sim *s, int i, isph_real w_dx) {
 static void displacement(const isph_sim *s, int i, const shift_sums *a, isph_real dt, isph_real *sx,
                          isph_real *sy) {
   isph_real speed = isph_sqrt(s->u[i] * s->u[i] + s->v[i] * s->v[i]);
+  if (ISPH_SIM_POROUS(s)) speed /= s->eta[i]; /* particles move with the seepage velocity */
   isph_real d = s->prm.shift_coef * s->kern.h * speed * dt + s->prm.shift_rest * s->kern.h * s->kern.h, len,
             cap = s->prm.shift_max * s->prm.dx;
   isph_real x = -d * a->cx, y = -d * a->cy;

@@ -1,5 +1,6 @@
 /* Scene set-up: count and lay out particles, carve every array from the arena. */
 #include "isph/sim.h"
+#include "isph/porous.h"
 
 #include <string.h>
 
@@ -94,6 +95,10 @@ static isph_status carve(isph_sim *s, isph_arena *a, isph_error *err) {
   TAKE(s->surface, n, "surface flag");
   TAKE(s->depth, n - nf, "wall depth");
   if (s->prm.n_scalar > 0) TAKE(s->c, n, "concentration");
+  if (ISPH_WITH_POROUS && s->prm.n_porous > 0) {
+    TAKE(s->eta, n, "porosity");
+    TAKE(s->dfac, nf, "drag factor");
+  }
   if (s->prm.sps) {
     TAKE(s->nut, nf, "SPS eddy viscosity");
     TAKE(s->tau, 3 * (long)nf, "SPS stress");
@@ -237,12 +242,12 @@ static isph_real wall_depth(const isph_params *p, int i, int j) {
 
 static void lay_out(isph_sim *s) {
   const isph_params *p = &s->prm;
-  int nx, ny, i, j, kf = 0, kw = s->n_fluid;
+  int nx, ny, i, j, k, kf = 0, kw = s->n_fluid;
   isph_real mass = p->rho * p->dx * p->dx;
   lattice_size(p, &nx, &ny);
   for (j = 0; j < ny; j++)
     for (i = 0; i < nx; i++) {
-      int c = classify(p, i, j), k;
+      int c = classify(p, i, j);
       if (c == 0) continue;
       k = c == 1 ? kf++ : kw++;
       lattice_point(p, i, j, &s->x[k], &s->y[k]);
@@ -255,7 +260,12 @@ static void lay_out(isph_sim *s) {
         s->rho[k] = p->scalar_rho;
         s->m[k] = p->scalar_rho * p->dx * p->dx;
       }
+      /* inside a porous zone the lattice cell holds fluid in its pores only:
+       * m = eta rho dx^2, so that V = m / (eta rho) = dx^2 (PHYSICS §7.2) */
+      if (s->eta && c == 1) s->m[k] *= isph_porous_at(p, s->kern.h, s->x[k], s->y[k], NULL);
     }
+  isph_porous_update(s);
+  for (k = 0; s->dfac && k < s->n_fluid; k++) s->dfac[k] = 1;
 }
 
 /* Sums over a full lattice of spacing dx around a particle (the particle's

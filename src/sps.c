@@ -14,6 +14,7 @@
  * over the fluid neighbours. nu_t also feeds the eddy diffusivity of the
  * scalar (seed eq. 8; scalar.c). Carved and run only when sps.enabled. */
 #include "isph/physics.h"
+#include "isph/porous.h"
 
 /* Strain rate, eddy viscosity and tau/rho of particle i. */
 static void closure(isph_sim *s, int i) {
@@ -22,7 +23,7 @@ static void closure(isph_sim *s, int i) {
   long k;
   for (k = g->row[i]; k < g->row[i + 1]; k++) {
     int j = g->col[k];
-    isph_real vj = s->m[j] / s->rho[j];
+    isph_real vj = isph_sim_volume(s, j);
     isph_real du = (j < s->n_fluid ? s->u[j] : 0) - s->u[i], dv = (j < s->n_fluid ? s->v[j] : 0) - s->v[i];
     uxx += vj * du * s->pgx[k];
     uxy += vj * du * s->pgy[k];
@@ -35,6 +36,11 @@ static void closure(isph_sim *s, int i) {
   smag = isph_sqrt(2 * (sxx * sxx + syy * syy + 2 * sxy * sxy));
   nut = s->prm.sps_cs * s->prm.sps_cs * dl * dl * smag;
   kappa = s->prm.sps_cv / s->prm.sps_ce * dl * dl * smag * smag;
+  if (ISPH_SIM_POROUS(s)) { /* the closure is for the pure fluid (seed §2.2): blended off in the zones */
+    isph_real clear = isph_porous_clear(s, i);
+    nut *= clear;
+    kappa *= clear;
+  }
   s->nut[i] = nut;
   s->tau[3 * i] = 2 * nut * sxx - 2 * kappa / 3;
   s->tau[3 * i + 1] = 2 * nut * sxy;

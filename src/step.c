@@ -1,5 +1,6 @@
-/* One projection step (PHYSICS §2.2 with eta = 1; README "One time step"):
+/* One projection step (PHYSICS §2.2; README "One time step"):
  *
+ *  0. porosity eta_i at the particles (porous scenes)     porous.c
  *  1. dt from the CFL, viscous and force limits          dtctl.c
  *  2. neighbour lists (cell list, CSR)                     grid.c
  *  3. particle shifting, velocity Taylor-corrected        shift.c
@@ -9,15 +10,20 @@
  *  5. wall no-slip velocities, wall pressures (output)    walls.c
  *  6. predictor u* = u + dt (g + f + nu lap u)            predict.c
  *  6b. SPS turbulence stress, u* += dt div(tau)/rho       sps.c
- *  7. PPE div(grad P / rho) = div u* / dt, CG             ppe.c, cg.c
- *  8. corrector u = u* - dt grad P / rho, move            pgrad.c
+ *  6c. Darcy-Forchheimer drag, u* /= 1 + dt c (porous)    porous.c
+ *  7. PPE div((eta d/rho) grad P) = div u* / dt, CG       ppe.c, cg.c
+ *  8. corrector u = u* - dt eta d grad P / rho,
+ *     move with the seepage velocity u / eta              pgrad.c
  *  9. fluid kept out of walls                             walls.c
  * 10. diagnostics, NaN check                              diag.c */
 #include "isph/physics.h"
+#include "isph/porous.h"
 
 isph_status isph_step(isph_sim *s, isph_error *err) {
   isph_real dt;
-  isph_status st = isph_dt_next(s, &dt, err);
+  isph_status st;
+  isph_porous_update(s);
+  st = isph_dt_next(s, &dt, err);
   if (st) return st;
   st = isph_grid_build(&s->grid, s->n, s->x, s->y, err);
   if (st) return st;
@@ -27,6 +33,7 @@ isph_status isph_step(isph_sim *s, isph_error *err) {
   isph_walls_extrapolate(s);
   isph_predict(s, dt);
   isph_sps_apply(s, dt);
+  isph_porous_drag(s, dt);
   st = isph_ppe_solve(s, dt, err);
   if (st) return st;
   isph_pgrad_correct_and_move(s, dt);

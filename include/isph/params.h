@@ -21,6 +21,15 @@ typedef enum isph_pgrad_kind {
   ISPH_PGRAD_DENSITY_WEIGHTED = 5 /* G6: G5 with porosity, the paper's operator (PHYSICS §4) */
 } isph_pgrad_kind;
 
+/* Permeability law of the porous zones (seed eq. 3; PHYSICS §7.1, §11 Q4). */
+typedef enum isph_permeability_law {
+  ISPH_PERM_SEED = 0,          /* K = eta^2 d50^2 / (alpha (1 - eta)^2), as the seed prints it */
+  ISPH_PERM_KOZENY_CARMAN = 1  /* K = eta^3 d50^2 / (alpha (1 - eta)^2) (Kozeny-Carman / Ergun) */
+} isph_permeability_law;
+
+/* Components of a porous.N entry. */
+#define ISPH_POROUS_NCOMP 7 /* x0 y0 x1 y1 [m], porosity [-], d50 [m], alpha [-] */
+
 typedef struct isph_params {
   /* domain and resolution */
   isph_real domain[4];  /* x0 y0 x1 y1 [m]: particles must stay inside */
@@ -70,6 +79,12 @@ typedef struct isph_params {
   isph_real schmidt_t;      /* turbulent Schmidt number: eddy diffusivity nu_t / Sc_t */
   isph_real scalar[ISPH_MAX_RECTS][4]; /* x0 y0 x1 y1: C = 1 inside at t = 0 */
   int n_scalar;
+  /* porous zones (seed eqs. 1a, 1b, 3; PHYSICS §7): x0 y0 x1 y1 porosity d50 alpha */
+  isph_real porous[ISPH_MAX_RECTS][ISPH_POROUS_NCOMP];
+  int n_porous;
+  isph_real porous_width;   /* width of the porosity transition across a zone's edge, in h */
+  int permeability;         /* isph_permeability_law */
+  int forchheimer;          /* on/off: the quadratic (Forchheimer) part of the drag */
   /* SPS turbulence (Smagorinsky; seed eqs. 4-7) */
   int sps;                  /* on/off */
   isph_real sps_cs, sps_cv, sps_ce;

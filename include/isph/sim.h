@@ -49,6 +49,9 @@ typedef struct isph_sim {
   isph_real *c;           /* concentration [-], carved when the scene has scalar.N regions */
   isph_real *nut;         /* SPS eddy viscosity [m^2/s], carved when sps.enabled */
   isph_real *tau;         /* SPS stress / rho, 3 per fluid particle: xx xy yy [m^2/s^2] */
+  isph_real *eta;         /* porosity [-] at the particle (walls 1), carved when the scene has porous.N
+                           * zones; a function of position (porous.c), so not part of the state */
+  isph_real *dfac;        /* [n_fluid] semi-implicit drag factor 1 / (1 + dt c_i) of the step [-] */
   /* work arrays, recomputed every step */
   isph_real *us, *vs;   /* intermediate velocity u* */
   isph_real *ax, *ay;   /* fluid acceleration of the last step [m/s^2] */
@@ -77,6 +80,25 @@ typedef struct isph_sim {
                         * quadratic fields on the initial lattice (pairs.c scales F_ij by it) */
   isph_stats stats;
 } isph_sim;
+
+/* The scene has porous zones and the porous model is compiled in. */
+#define ISPH_SIM_POROUS(s) (ISPH_WITH_POROUS && (s)->eta != NULL)
+
+/* Representative (bulk) volume V_j = m_j / (eta_j rho_j) of seed eq. (1b)
+ * (PHYSICS §1, §7.2), used in every kernel sum; m_j / rho_j without porous
+ * zones (the same bits as before porosity existed). */
+static inline isph_real isph_sim_volume(const isph_sim *s, int j) {
+  if (ISPH_SIM_POROUS(s)) return s->m[j] / (s->rho[j] * s->eta[j]);
+  return s->m[j] / s->rho[j];
+}
+
+/* Mobility ratio mu_i = eta_i d_i of fluid particle i: the PPE coefficient
+ * and the pressure correction are (mu_i / rho_i) grad P (PHYSICS §2.2 step 9
+ * with the drag folded in, §7.4); 1 without porous zones. */
+static inline isph_real isph_sim_mobility(const isph_sim *s, int i) {
+  if (ISPH_SIM_POROUS(s)) return s->eta[i] * s->dfac[i];
+  return 1;
+}
 
 /* Particles the scene lays out (fluid, wall), without carving anything. */
 isph_status isph_sim_count(const isph_params *prm, int *n_fluid, int *n_wall, isph_error *err);

@@ -1,0 +1,115 @@
+/* Porous media (seed eqs. 1a, 1b, 3; PHYSICS §7): porosity field and
+ * Darcy-Forchheimer drag. See include/isph/porous.h. */
+#include "isph/porous.h"
+
+#if ISPH_WITH_POROUS
+
+/* Cubic smoothstep of t clamped to [0, 1]: 3 t^2 - 2 t^3. */
+static isph_real smoothstep(isph_real t) {
+  if (t <= 0) return 0;
+  if (t >= 1) return 1;
+  return t * t * (3 - 2 * t);
+}
+
+/* Indicator of the inside of an edge at signed distance d (d > 0 inside). */
+static isph_real edge(isph_real d, isph_real w) {
+  if (w <= 0) return d > 0 ? ISPH_R(1.0) : ISPH_R(0.0);
+  return smoothstep(d / w + ISPH_R(0.5));
+}
+
+isph_real isph_porous_at(const isph_params *p, isph_real h, isph_real x, isph_real y, int *zone) {
+  isph_real w = p->porous_width * h, best = 0;
+  int k, bz = -1;
+  for (k = 0; k < p->n_porous; k++) {
+    const isph_real *z = p->porous[k];
+    isph_real f = edge(x - z[0], w) * edge(z[2] - x, w) * edge(y - z[1], w) * edge(z[3] - y, w);
+    isph_real deficit = f * (1 - z[4]);
+    if (f > 0 && deficit >= best && (bz < 0 || deficit > best)) {
+      best = deficit;
+      bz = k;
+    }
+  }
+  if (zone) *zone = bz;
+  return 1 - best;
+}
+
+isph_real isph_porous_permeability(const isph_params *p, int zone, isph_real eta) {
+  const isph_real *z = p->porous[zone];
+  isph_real d = z[5], one = 1 - eta, k = eta * eta * d * d / (z[6] * one * one);
+  if (p->permeability == ISPH_PERM_KOZENY_CARMAN) k *= eta;
+  return k;
+}
+
+void isph_porous_drag_coefs(const isph_params *p, int zone, isph_real eta, isph_real *lin, isph_real *quad) {
+  isph_real k, fch;
+  *lin = *quad = 0;
+  if (zone < 0 || !(eta < 1 - ISPH_R(1e-6))) return;
+  k = isph_porous_permeability(p, zone, eta);
+  *lin = p->nu * eta / k;
+  if (!p->forchheimer) return;
+  fch = ISPH_R(1.75) / isph_sqrt(150 * eta * eta * eta);
+  *quad = fch * eta / isph_sqrt(k);
+}
+
+void isph_porous_update(isph_sim *s) {
+  int i;
+  if (!s->eta) return;
+  for (i = 0; i < s->n_fluid; i++) s->eta[i] = isph_porous_at(&s->prm, s->kern.h, s->x[i], s->y[i], NULL);
+  for (i = s->n_fluid; i < s->n; i++) s->eta[i] = 1;
+}
+
+void isph_porous_drag(isph_sim *s, isph_real dt) {
+  int i;
+  if (!s->eta) return;
+  for (i = 0; i < s->n_fluid; i++) {
+    int zone;
+    isph_real lin, quad, c;
+    (void)isph_porous_at(&s->prm, s->kern.h, s->x[i], s->y[i], &zone);
+    isph_porous_drag_coefs(&s->prm, zone, s->eta[i], &lin, &quad);
+    c = lin + quad * isph_sqrt(s->u[i] * s->u[i] + s->v[i] * s->v[i]);
+    s->dfac[i] = 1 / (1 + dt * c);
+    s->us[i] *= s->dfac[i];
+    s->vs[i] *= s->dfac[i];
+  }
+}
+
+isph_real isph_porous_pair_mobility(const isph_sim *s, int i, int j) {
+  isph_real ki = isph_sim_mobility(s, i) / s->rho[i], kj;
+  if (j >= s->n_fluid) return ki;
+  kj = isph_sim_mobility(s, j) / s->rho[j];
+  return 2 * ki * kj / (ki + kj);
+}
+
+isph_real isph_porous_clear(const isph_sim *s, int i) {
+  int zone;
+  isph_real eta;
+  if (!s->eta) return 1;
+  eta = isph_porous_at(&s->prm, s->kern.h, s->x[i], s->y[i], &zone);
+  if (zone < 0 || !(s->prm.porous[zone][4] < 1)) return 1;
+  return (eta - s->prm.porous[zone][4]) / (1 - s->prm.porous[zone][4]);
+}
+
+#else /* the porous model compiled out: scenes with zones are refused by isph_params_check */
+
+isph_real isph_porous_at(const isph_params *p, isph_real h, isph_real x, isph_real y, int *zone) {
+  (void)p, (void)h, (void)x, (void)y;
+  if (zone) *zone = -1;
+  return 1;
+}
+isph_real isph_porous_permeability(const isph_params *p, int zone, isph_real eta) {
+  (void)p, (void)zone, (void)eta;
+  return 0;
+}
+void isph_porous_drag_coefs(const isph_params *p, int zone, isph_real eta, isph_real *lin, isph_real *quad) {
+  (void)p, (void)zone, (void)eta;
+  *lin = *quad = 0;
+}
+void isph_porous_update(isph_sim *s) { (void)s; }
+isph_real isph_porous_pair_mobility(const isph_sim *s, int i, int j) { return 2 / (s->rho[i] + s->rho[j]); }
+void isph_porous_drag(isph_sim *s, isph_real dt) { (void)s, (void)dt; }
+isph_real isph_porous_clear(const isph_sim *s, int i) {
+  (void)s, (void)i;
+  return 1;
+}
+
+#endif
