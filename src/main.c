@@ -215,6 +215,14 @@ static int cmd_info(const cli *c, const isph_params *p, isph_error *err) {
   printf("models: projection ISPH, %s; free surface %s; pressure gradient %s; shifting %s; SPS turbulence %s\n",
          p->n_scalar > 0 ? "two fluids (concentration transport)" : "one fluid", fs[p->free_surface],
          pg[p->pressure_gradient], p->shifting ? "on" : "off", p->sps ? "on" : "off");
+  if (p->n_porous > 0)
+    printf("porous media: %d zone(s), unified Brinkman / Navier-Stokes (Darcy velocity, seepage motion), "
+           "porosity smoothed over %g h, permeability %s, Darcy%s drag %s (semi-implicit)\n",
+           p->n_porous, (double)p->porous_width,
+           p->permeability == ISPH_PERM_KOZENY_CARMAN ? "Kozeny-Carman eta^3" : "seed eta^2",
+           p->forchheimer ? "-Forchheimer" : "", p->porous_drag_blend ? "blended with the zone indicator" : "pointwise");
+  else
+    printf("porous media: none (no porous.N zones)\n");
   printf("precision: %s\n", ISPH_REAL_NAME);
   printf("capacities: neighbours %d per particle (capacity.neighbours), ISPH_MAX_PARTICLES=%d, "
          "ISPH_MAX_CELLS=%d\n", p->neighbours, ISPH_MAX_PARTICLES, ISPH_MAX_CELLS);

@@ -85,6 +85,8 @@ static const isph_key keys[] = {
          "permeability law: K = eta^n d50^2 / (alpha (1 - eta)^2) with n = 2 (seed eq. 3) or 3 (Kozeny-Carman)"),
     BOOL("porous.forchheimer", forchheimer, 1,
          "quadratic Forchheimer drag F_ch eta |u_d| u_d / sqrt(K), F_ch = 1.75 / sqrt(150 eta^3) (seed eq. 3)"),
+    ENUM("porous.drag", porous_drag_blend, 1, "pointwise|blended",
+         "drag across a zone's edge: from the smoothed porosity pointwise, or the zone's drag times its indicator"),
     BOOL("sps.enabled", sps, 0, "Smagorinsky sub-particle-scale turbulence (seed eqs. 4-8)"),
     REAL("sps.cs", sps_cs, 0.15, 0, 1, "-", "Smagorinsky constant C_s"),
     REAL("sps.cv", sps_cv, 0.08, 0, 1, "-", "C_nu of the SPS kinetic energy"),

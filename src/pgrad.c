@@ -27,7 +27,14 @@ typedef struct grad {
   isph_real x, y;
 } grad;
 
-/* -(grad P)_i / rho_i by G2. */
+/* (P_j - P_i) - rhobar_ij g . (r_j - r_i): the pair's step of the reduced
+ * pressure of a porous scene (ppe.c: gravity goes with the pressure). */
+static isph_real reduced_step(const isph_sim *s, int i, int j) {
+  isph_real dx, dy; /* r_i - r_j */
+  isph_grid_delta(&s->grid, s->x[i], s->y[i], s->x[j], s->y[j], &dx, &dy);
+  return s->p[j] - s->p[i] + (s->rho[i] + s->rho[j]) / 2 * (s->prm.gravity[0] * dx + s->prm.gravity[1] * dy);
+}
+
 /* G_i q_i: the walls' part of sum_w V_w (P_w - P_i) grad W / rho_i. */
 static grad wall_part(const isph_sim *s, int i, isph_real dt) {
   const isph_real *G = s->gw + 4 * i;
@@ -50,6 +57,9 @@ static int has_kgc(const isph_sim *s, int i) {
 static grad difference(const isph_sim *s, int i, int complete, isph_real dt, grad *fluid) {
   const isph_grid *g = &s->grid;
   isph_real sx = 0, sy = 0, cx = 0, cy = 0;
+  const int porous = ISPH_SIM_POROUS(s);
+  const isph_real mu = isph_sim_mobility(s, i);
+  isph_real px = 0, py = 0; /* porous: the same sum with the plain pressure steps */
   grad a;
   long k;
   for (k = g->row[i]; k < g->row[i + 1]; k++) {
@@ -66,7 +76,19 @@ static grad difference(const isph_sim *s, int i, int complete, isph_real dt, gra
      * to a 1 % density step, every step (the smoothed gradient of the kinked
      * hydrostatic P over the particle's own density), and that forcing grew a
      * row-wise mode the divergence does not see. Exactly 1 at one density. */
-    dp = (s->p[j] - s->p[i]) * (2 * s->rho[i] / (s->rho[i] + s->rho[j]));
+    if (porous) /* the same with the reduced gradient grad P - rho g (ppe.c) and the porous
+                 * pair mobility, per unit mobility mu_i (the corrector multiplies by it):
+                 * mu_i times this sum is sum_j V_j kbar_ij (step of P - rho g.r) grad W, the
+                 * flux the PPE balances, continuous across a porous interface where grad P
+                 * jumps by the mobility ratio (with a plain gradient the column of
+                 * cases/darcy_column.case lost 5 % of its flux on the plug's faces) */
+    {
+      isph_real w = s->rho[i] * isph_porous_pair_mobility(s, i, j) / mu;
+      dp = reduced_step(s, i, j) * w;
+      px += vj * (s->p[j] - s->p[i]) * w * s->pgx[k];
+      py += vj * (s->p[j] - s->p[i]) * w * s->pgy[k];
+    } else
+      dp = (s->p[j] - s->p[i]) * (2 * s->rho[i] / (s->rho[i] + s->rho[j]));
     sx += vj * dp * s->pgx[k];
     sy += vj * dp * s->pgy[k];
     cx += vj * s->pgx[k];
@@ -81,6 +103,22 @@ static grad difference(const isph_sim *s, int i, int complete, isph_real dt, gra
     fluid->y = L[2] * sx + L[3] * sy;
     a.x = -fluid->x;
     a.y = -fluid->y;
+    return a;
+  }
+  if (porous) {
+    /* no usable fluid support (a few neighbours, or none: a splash drop): the
+     * reduced steps would leave the particle without gravity, so the plain
+     * pressure gradient, the walls' ghosts P_w - P_i = rho_i (q_i + g).(r_w - r_i)
+     * and gravity itself */
+    const isph_real *G = s->gw + 4 * i;
+    grad w = wall_part(s, i, dt);
+    isph_real gx = s->prm.gravity[0], gy = s->prm.gravity[1];
+    px /= s->rho[i];
+    py /= s->rho[i];
+    fluid->x = px - gx;
+    fluid->y = py - gy;
+    a.x = -(px + w.x + G[0] * gx + G[1] * gy) + gx;
+    a.y = -(py + w.y + G[2] * gx + G[3] * gy) + gy;
     return a;
   }
   fluid->x = sx;
@@ -159,9 +197,21 @@ static grad conservative(const isph_sim *s, int kind, int i, isph_real dt, grad 
   }
   sx /= s->m[i];
   sy /= s->m[i];
-  if (kind == ISPH_PGRAD_DENSITY_WEIGHTED && ISPH_SIM_POROUS(s)) { /* G6 is -(eta/rho) grad P: per unit eta_i */
+  if (kind == ISPH_PGRAD_DENSITY_WEIGHTED && ISPH_SIM_POROUS(s)) {
+    /* G6 is -(eta/rho) grad P: per unit eta_i, and gravity, which a porous
+     * scene keeps out of u* (ppe.c), added: -(grad P / rho - g); the walls'
+     * ghosts continue the reduced gradient q_i (pairs.c), P_w - P_i =
+     * rho_i (q_i + g).(r_w - r_i) */
+    const isph_real *G = s->gw + 4 * i;
     sx /= s->eta[i];
     sy /= s->eta[i];
+    w.x += G[0] * s->prm.gravity[0] + G[1] * s->prm.gravity[1];
+    w.y += G[2] * s->prm.gravity[0] + G[3] * s->prm.gravity[1];
+    fluid->x = sx - s->prm.gravity[0];
+    fluid->y = sy - s->prm.gravity[1];
+    a.x = -sx - 2 * s->p[i] / s->rho[i] * s->swx[i] - w.x + s->prm.gravity[0];
+    a.y = -sy - 2 * s->p[i] / s->rho[i] * s->swy[i] - w.y + s->prm.gravity[1];
+    return a;
   }
   fluid->x = sx;
   fluid->y = sy;

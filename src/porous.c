@@ -65,7 +65,15 @@ void isph_porous_drag(isph_sim *s, isph_real dt) {
     int zone;
     isph_real lin, quad, c;
     (void)isph_porous_at(&s->prm, s->kern.h, s->x[i], s->y[i], &zone);
-    isph_porous_drag_coefs(&s->prm, zone, s->eta[i], &lin, &quad);
+    if (s->prm.porous_drag_blend && zone >= 0 && s->prm.porous[zone][4] < 1) {
+      /* the zone's resistance times its indicator f = (1 - eta)/(1 - eta_k) */
+      isph_real ek = s->prm.porous[zone][4];
+      isph_porous_drag_coefs(&s->prm, zone, ek, &lin, &quad);
+      lin *= (1 - s->eta[i]) / (1 - ek);
+      quad *= (1 - s->eta[i]) / (1 - ek);
+    } else {
+      isph_porous_drag_coefs(&s->prm, zone, s->eta[i], &lin, &quad);
+    }
     c = lin + quad * isph_sqrt(s->u[i] * s->u[i] + s->v[i] * s->v[i]);
     s->dfac[i] = 1 / (1 + dt * c);
     s->us[i] *= s->dfac[i];

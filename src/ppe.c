@@ -33,18 +33,7 @@ static isph_real divergence(const isph_sim *s, int i, isph_real dt) {
   const isph_grid *g = &s->grid;
   isph_real d = 0;
   long k;
-  if (ISPH_SIM_POROUS(s)) { /* without the gravity part dt mu g of u** (see porous_gravity) */
-    isph_real gx = dt * s->prm.gravity[0], gy = dt * s->prm.gravity[1], mi = isph_sim_mobility(s, i);
-    for (k = g->row[i]; k < g->row[i + 1]; k++) {
-      int j = g->col[k];
-      isph_real dm;
-      if (j >= s->n_fluid) continue;
-      dm = isph_sim_mobility(s, j) - mi;
-      d += isph_sim_volume(s, j) *
-           ((s->us[j] - s->us[i] - dm * gx) * s->pgx[k] + (s->vs[j] - s->vs[i] - dm * gy) * s->pgy[k]);
-    }
-    return d;
-  }
+  (void)dt;
   for (k = g->row[i]; k < g->row[i + 1]; k++) {
     int j = g->col[k];
     isph_real vj;
@@ -55,21 +44,24 @@ static isph_real divergence(const isph_sim *s, int i, isph_real dt) {
   return d;
 }
 
-/* In a porous scene gravity enters u** as dt mu_i g, mu = eta d, which is not
- * uniform across a porous interface. The divergence of its varying part is
- * taken in the Laplacian's own form,
- *   -div((k - k_i) rho g)_i ~ sum_j (a_ij - a0_ij) rhobar_ij g . (r_i - r_j),
- * a0_ij = -2 V_j k_i F_ij the coefficient at the particle's own mobility
- * k_i = mu_i / rho_i (the uniform part is the walls' and the surface's
- * business, as without porosity), so that the hydrostatic pressure
- * (grad P = rho g) solves the PPE exactly on the lattice and a porous layer at
- * rest stays at rest. With the difference form for all of it the two
- * discretisations of div(eta g) disagree on the interface rows and drive a
- * flow. Returns the pair's part of -div(gravity part of u**)_i / dt. */
-static isph_real porous_gravity(const isph_sim *s, int i, int j, long k, isph_real a) {
-  isph_real dx, dy, a0 = -2 * isph_sim_volume(s, j) * (isph_sim_mobility(s, i) / s->rho[i]) * s->plf[k];
+/* Porous scenes: gravity shares the factor eta with the pressure in seed eq.
+ * (1b), -(eta/rho) grad P + eta g = -(eta/rho)(grad P - rho g), and the
+ * projection works on the reduced gradient grad P - rho g, taken pairwise,
+ *   (P_j - P_i) - rhobar_ij g . (r_j - r_i),  rhobar_ij = (rho_i + rho_j)/2,
+ * in the PPE and in the corrector (pgrad.c): u** carries no gravity, so
+ *   sum_j a_ij [(P_i - P_j) - rhobar_ij g . (r_i - r_j)] = -div(u**)_i / dt,
+ * and the pair's gravity part moves to the right-hand side (returned here).
+ * The hydrostatic pressure then solves the PPE exactly across any porous
+ * interface and a porous layer at rest stays at rest; with gravity in u** as
+ * dt eta d g, non-uniform across the interface, the difference-form
+ * divergence and the Laplacian disagree there and drive a flow. The walls'
+ * ghosts continue the reduced gradient (pairs.c), so they add mu_i q_i . H_i
+ * as without porosity. Pairwise differences keep a column periodic along g
+ * well defined. */
+static isph_real porous_gravity(const isph_sim *s, int i, int j, isph_real a) {
+  isph_real dx, dy;
   isph_grid_delta(&s->grid, s->x[i], s->y[i], s->x[j], s->y[j], &dx, &dy);
-  return (a - a0) * (s->rho[i] + s->rho[j]) / 2 * (s->prm.gravity[0] * dx + s->prm.gravity[1] * dy);
+  return a * (s->rho[i] + s->rho[j]) / 2 * (s->prm.gravity[0] * dx + s->prm.gravity[1] * dy);
 }
 
 static void dirichlet_row(isph_sim *s, int i) {
@@ -93,6 +85,7 @@ static void interior_row(isph_sim *s, int i, isph_real dt) {
   const isph_grid *g = &s->grid;
   const int explicit_fs = s->prm.free_surface == ISPH_FS_EXPLICIT;
   isph_real vi = isph_sim_volume(s, i), diag = 0, sum_a = 0, qx, qy, grav = 0;
+  int graded = 0; /* porous: the porosity varies over the support */
   long k, kd = g->row[i];
   for (k = g->row[i]; k < g->row[i + 1]; k++) {
     int j = g->col[k];
@@ -108,7 +101,10 @@ static void interior_row(isph_sim *s, int i, isph_real dt) {
       continue;
     }
     diag += vi * a;
-    if (ISPH_SIM_POROUS(s)) grav += porous_gravity(s, i, j, k, a);
+    if (ISPH_SIM_POROUS(s)) {
+      grav += porous_gravity(s, i, j, a);
+      if (isph_fabs(s->eta[j] - s->eta[i]) > ISPH_R(1e-3)) graded = 1;
+    }
     s->mat[k] = (explicit_fs && s->surface[j]) ? 0 : -vi * a;
   }
   if (s->prm.free_surface == ISPH_FS_IMPLICIT && s->divr[i] < s->prm.fs_implicit_limit) {
@@ -121,12 +117,15 @@ static void interior_row(isph_sim *s, int i, isph_real dt) {
   }
   s->mat[kd] = diag;
   isph_pairs_wall_gradient(s, i, dt, &qx, &qy);
-  if (ISPH_SIM_POROUS(s)) { /* the wall ghosts carry mu_i q_i (pairs.c); the volume source
+  if (ISPH_SIM_POROUS(s)) { /* gravity as above; the wall ghosts carry mu_i q_i (pairs.c); the volume source
                              * moves particles by dt^2 grad P / (rho (1 + dt c)), eta_i times
                              * less than the mobility says */
     isph_real mu = isph_sim_mobility(s, i);
     s->rhs[i] = vi * (-divergence(s, i, dt) / dt + grav + mu * (qx * s->hwx[i] + qy * s->hwy[i]));
-    if (s->divr[i] >= s->prm.fs_implicit_limit)
+    /* not on a porous interface: there the kernel sum of a well-spaced set is
+     * not phi_full (V_j = m_j / (eta_j rho_j) varies over the support), and the
+     * source pushed the particles crossing a plug out of Darcy's law (10-20 %) */
+    if (s->divr[i] >= s->prm.fs_implicit_limit && !graded)
       s->rhs[i] += vi * s->eta[i] * s->prm.volume_relaxation * (s->phi[i] - s->phi_full) /
                    (s->phi_full * dt * dt);
     return;

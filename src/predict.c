@@ -50,9 +50,11 @@ void isph_predict(isph_sim *s, isph_real dt) {
         ly += c * b * s->v[i];
       }
     }
-    if (ISPH_SIM_POROUS(s)) { /* seed eq. (1b): eta g; the body force drives u_d as it is (README) */
-      s->us[i] = s->u[i] + dt * (s->eta[i] * s->prm.gravity[0] + s->prm.body_force[0] + nu4 * lx);
-      s->vs[i] = s->v[i] + dt * (s->eta[i] * s->prm.gravity[1] + s->prm.body_force[1] + nu4 * ly);
+    if (ISPH_SIM_POROUS(s)) { /* seed eq. (1b): -(eta/rho) grad P + eta g = -(eta/rho)(grad P - rho g),
+                               * gravity goes with the pressure (ppe.c); the body force drives u_d
+                               * as it is (README "Porous media") */
+      s->us[i] = s->u[i] + dt * (s->prm.body_force[0] + nu4 * lx);
+      s->vs[i] = s->v[i] + dt * (s->prm.body_force[1] + nu4 * ly);
       continue;
     }
     s->us[i] = s->u[i] + dt * (fx + nu4 * lx);

@@ -76,11 +76,13 @@ static double gauge_level(const isph_sim *s, isph_real gx) {
   return (double)top;
 }
 
+/* The rightmost fluid particle; in a two-fluid scene the rightmost with
+ * C > 1/2 (the head of the dense current of a lock exchange). */
 static double front_x(const isph_sim *s) {
   isph_real f = s->prm.domain[0];
   int i;
   for (i = 0; i < s->n_fluid; i++)
-    if (s->x[i] > f) f = s->x[i];
+    if (s->x[i] > f && (!s->c || s->c[i] > ISPH_R(0.5))) f = s->x[i];
   return (double)f;
 }
 

@@ -85,6 +85,7 @@ typedef struct isph_params {
   isph_real porous_width;   /* width of the porosity transition across a zone's edge, in h */
   int permeability;         /* isph_permeability_law */
   int forchheimer;          /* on/off: the quadratic (Forchheimer) part of the drag */
+  int porous_drag_blend;    /* 1: drag = f_k x the zone's drag; 0: drag from the smoothed eta pointwise */
   /* SPS turbulence (Smagorinsky; seed eqs. 4-7) */
   int sps;                  /* on/off */
   isph_real sps_cs, sps_cv, sps_ce;
