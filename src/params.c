@@ -97,7 +97,8 @@ static const isph_key keys[] = {
     INT("capacity.neighbours", neighbours, ISPH_NEIGHBOURS_PER_PARTICLE, 1, 1024, "-",
         "neighbour-pool entries per particle (mean, self included)"),
     INT("output.png_width", png_width, 640, 16, 8192, "pixels", "PNG snapshot width"),
-    ENUM("output.png_field", png_field, 0, "pressure|speed", "what the PNG snapshot colours"),
+    ENUM("output.png_field", png_field, 0, "pressure|speed|concentration",
+         "what the PNG snapshot colours (concentration: 0..1, 0 in one-fluid scenes)"),
 };
 
 const isph_key *isph_params_keys(int *nkeys) {

@@ -96,7 +96,7 @@ typedef struct isph_params {
   int neighbours;          /* neighbour-pool entries per particle (mean) */
   /* output */
   int png_width;           /* PNG snapshot width [pixels]; height from the domain */
-  int png_field;           /* 0 pressure, 1 speed */
+  int png_field;           /* 0 pressure, 1 speed, 2 concentration */
 } isph_params;
 
 /* The key table. */
