@@ -83,6 +83,14 @@ static void test_found_and_edge_inputs(void **state) {
     check(inputs[k].what, (const uint8_t *)inputs[k].bytes, inputs[k].len, inputs[k].stage);
 }
 
+/* text occurs in buf[0..len) */
+static int has_text(const uint8_t *buf, size_t len, const char *text) {
+  size_t n = strlen(text), i;
+  for (i = 0; i + n <= len; i++)
+    if (memcmp(buf + i, text, n) == 0) return 1;
+  return 0;
+}
+
 /* The seed corpus: every case file parses and checks (each is counted, sized,
  * and run when small). */
 static void test_seed_corpus(void **state) {
@@ -106,7 +114,10 @@ static void test_seed_corpus(void **state) {
     {
       int got = fuzz_case_run(buf, len);
       printf("  stage %d  %s\n", got, path);
-      assert_true(got >= FUZZ_SETUP_FAILED); /* parsed and checked */
+      if (!ISPH_WITH_POROUS && has_text(buf, len, "porous.1 =")) /* refused by a build without the model */
+        assert_true(got < FUZZ_SETUP_FAILED);
+      else
+        assert_true(got >= FUZZ_SETUP_FAILED); /* parsed and checked */
     }
     free(buf);
     seen++;

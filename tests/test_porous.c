@@ -17,6 +17,8 @@
 #include "isph/porous.h"
 #include "testutil.h"
 
+#if ISPH_WITH_POROUS /* a build with -DISPH_WITH_POROUS=0 has nothing to test here (main) */
+
 #define CHECK_LE(value, limit, what)                                                     \
   do {                                                                                  \
     double v_ = (value), l_ = (limit);                                                  \
@@ -477,6 +479,8 @@ static void test_porous_dam_break(void **state) {
                          2.0, 1),
            0.015, "porous dam break: worst RMS, 0.4-2.0 s [m]");
 }
+
+#endif /* ISPH_WITH_POROUS */
 
 /* `test_porous [h035] KEY=VALUE...`: only the dam-break profiles, with these
  * case overrides (the alpha study of README "Porous media"), from 0.4 s to
