@@ -17,6 +17,7 @@
 #include <cmocka.h>
 
 #include "fuzz_case.h"
+#include "isph/config.h"
 
 typedef struct input {
   const char *what;
