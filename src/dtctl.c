@@ -20,8 +20,8 @@ static void extremes(const isph_sim *s, isph_real *umax2, isph_real *amax2, isph
   int i;
   for (i = 0; i < s->n_fluid; i++) {
     isph_real su = s->u[i] * s->u[i] + s->v[i] * s->v[i];
-    if (ISPH_SIM_POROUS(s)) su /= s->eta[i] * s->eta[i]; /* the seepage speed moves particles */
     isph_real sa = s->ax[i] * s->ax[i] + s->ay[i] * s->ay[i];
+    if (ISPH_SIM_POROUS(s)) su /= s->eta[i] * s->eta[i]; /* the seepage speed moves particles */
     if (su > u2) u2 = su;
     if (isph_fabs(s->p[i]) / s->rho[i] > pm) pm = isph_fabs(s->p[i]) / s->rho[i];
     if (s->step > 0 && sa > a2) a2 = sa;

@@ -220,7 +220,8 @@ static int cmd_info(const cli *c, const isph_params *p, isph_error *err) {
            "porosity smoothed over %g h, permeability %s, Darcy%s drag %s (semi-implicit)\n",
            p->n_porous, (double)p->porous_width,
            p->permeability == ISPH_PERM_KOZENY_CARMAN ? "Kozeny-Carman eta^3" : "seed eta^2",
-           p->forchheimer ? "-Forchheimer" : "", p->porous_drag_blend ? "blended with the zone indicator" : "pointwise");
+           p->forchheimer ? "-Forchheimer" : "",
+           p->porous_drag_blend ? "blended with the zone indicator" : "pointwise");
   else
     printf("porous media: none (no porous.N zones)\n");
   printf("precision: %s\n", ISPH_REAL_NAME);

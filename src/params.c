@@ -69,8 +69,8 @@ static const isph_key keys[] = {
     RECTS("fluid", fluid, n_fluid, "m", "x0 y0 x1 y1: rectangle filled with fluid particles"),
     RECTS("wall", wall, n_wall, "m", "x0 y0 x1 y1: solid rectangle filled with wall particles"),
     RECTS("scalar", scalar, n_scalar, "m", "x0 y0 x1 y1: concentration C = 1 here at t = 0 (makes the scene two-fluid)"),
-    {"porous", ISPH_KEY_REALS, P(porous), ISPH_POROUS_NCOMP, ISPH_MAX_RECTS, sizeof(isph_real[ISPH_POROUS_NCOMP]),
-     P(n_porous), {0, 0, 0, 0}, -1e6, 1e6, "x0|y0|x1|y1|porosity|d50|alpha;ISPH_MAX_RECTS", "m (rectangle, d50)",
+    {"porous", ISPH_KEY_REALS, P(porous), ISPH_POROUS_NCOMP, ISPH_MAX_RECTS,
+     sizeof(isph_real[ISPH_POROUS_NCOMP]), P(n_porous), {0, 0, 0, 0}, -1e6, 1e6, "x0|y0|x1|y1|porosity|d50|alpha;ISPH_MAX_RECTS", "m (rectangle, d50)",
      "porous zone: rectangle [m], porosity eta in (0, 1], mean grain diameter d50 [m], alpha of the "
      "permeability law [-] (makes the scene porous)"},
     POINTS("probe", probe, n_probe, 2, "m", "x y: pressure probe"),
@@ -137,6 +137,10 @@ static isph_status check_rects(const isph_params *p, const char *file, isph_erro
       return isph_error_at(err, ISPH_E_INPUT, file, 0, "porous.%d: d50 (%g m) and alpha (%g) must be positive",
                            i + 1, (double)z[5], (double)z[6]);
   }
+  if (p->n_porous > 0 && p->free_surface == ISPH_FS_IMPLICIT)
+    return isph_error_at(err, ISPH_E_INPUT, file, 0,
+                         "porous.1: solver.free_surface = implicit is not available in a porous scene "
+                         "(use explicit, or none for a closed box)");
   if (p->n_porous > 0 && p->pressure_gradient != ISPH_PGRAD_DIFFERENCE &&
       p->pressure_gradient != ISPH_PGRAD_DIFFERENCE_KGC && p->pressure_gradient != ISPH_PGRAD_DENSITY_WEIGHTED)
     return isph_error_at(err, ISPH_E_INPUT, file, 0,

@@ -29,11 +29,10 @@
 #include "isph/physics.h"
 #include "isph/porous.h"
 
-static isph_real divergence(const isph_sim *s, int i, isph_real dt) {
+static isph_real divergence(const isph_sim *s, int i) {
   const isph_grid *g = &s->grid;
   isph_real d = 0;
   long k;
-  (void)dt;
   for (k = g->row[i]; k < g->row[i + 1]; k++) {
     int j = g->col[k];
     isph_real vj;
@@ -108,7 +107,7 @@ static void interior_row(isph_sim *s, int i, isph_real dt) {
     s->mat[k] = (explicit_fs && s->surface[j]) ? 0 : -vi * a;
   }
   if (s->prm.free_surface == ISPH_FS_IMPLICIT && s->divr[i] < s->prm.fs_implicit_limit) {
-    isph_real deficit = s->lap_full * (ISPH_SIM_POROUS(s) ? isph_sim_mobility(s, i) / s->rho[i] : 1 / s->rho[i]) - sum_a;
+    isph_real deficit = s->lap_full / s->rho[i] - sum_a;
     if (deficit > 0) diag += vi * deficit;
   }
   if (!(diag > 0)) { /* no fluid neighbour (a drop among walls): nothing holds P */
@@ -117,11 +116,11 @@ static void interior_row(isph_sim *s, int i, isph_real dt) {
   }
   s->mat[kd] = diag;
   isph_pairs_wall_gradient(s, i, dt, &qx, &qy);
-  if (ISPH_SIM_POROUS(s)) { /* gravity as above; the wall ghosts carry mu_i q_i (pairs.c); the volume source
-                             * moves particles by dt^2 grad P / (rho (1 + dt c)), eta_i times
-                             * less than the mobility says */
+  if (ISPH_SIM_POROUS(s)) { /* gravity as above; the wall ghosts carry mu_i q_i (pairs.c); the
+                             * volume source moves particles by dt^2 grad P / (rho (1 + dt c)),
+                             * eta_i times less than the mobility says */
     isph_real mu = isph_sim_mobility(s, i);
-    s->rhs[i] = vi * (-divergence(s, i, dt) / dt + grav + mu * (qx * s->hwx[i] + qy * s->hwy[i]));
+    s->rhs[i] = vi * (-divergence(s, i) / dt + grav + mu * (qx * s->hwx[i] + qy * s->hwy[i]));
     /* not on a porous interface: there the kernel sum of a well-spaced set is
      * not phi_full (V_j = m_j / (eta_j rho_j) varies over the support), and the
      * source pushed the particles crossing a plug out of Darcy's law (10-20 %) */
@@ -130,7 +129,7 @@ static void interior_row(isph_sim *s, int i, isph_real dt) {
                    (s->phi_full * dt * dt);
     return;
   }
-  s->rhs[i] = vi * (-divergence(s, i, dt) / dt + qx * s->hwx[i] + qy * s->hwy[i]);
+  s->rhs[i] = vi * (-divergence(s, i) / dt + qx * s->hwx[i] + qy * s->hwy[i]);
   if (s->divr[i] >= s->prm.fs_implicit_limit) /* full support: volume source */
     s->rhs[i] += vi * s->prm.volume_relaxation * (s->phi[i] - s->phi_full) / (s->phi_full * dt * dt);
 }
