@@ -135,6 +135,15 @@ static void test_split_dam_break(void **state) {
   check_split("cases/dam_break.case", 30, 13);
 }
 
+/* Porosity is a function of position, not state: a porous scene restarts bit
+ * for bit from positions alone (the layer crosses a free surface and walls). */
+static void test_split_porous(void **state) {
+  (void)state;
+#if ISPH_WITH_POROUS
+  check_split("cases/porous_layer_rest.case", 30, 13);
+#endif
+}
+
 /* Restarting from an earlier frame, over an index and a series that go
  * further (and a series whose last line a crash cut short): rows after the
  * state are dropped, the numbering goes on after the frame kept. */
@@ -347,6 +356,7 @@ static void test_atomic_frames(void **state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_split_hydrostatic),     cmocka_unit_test(test_split_dam_break),
+      cmocka_unit_test(test_split_porous),
       cmocka_unit_test(test_restart_over_longer_run), cmocka_unit_test(test_damaged_states),
       cmocka_unit_test(test_snapshot_round_trip),   cmocka_unit_test(test_atomic_frames),
   };
