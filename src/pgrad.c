@@ -21,12 +21,20 @@
  * Then u^{n+1} = u* - dt (grad P)_i / rho_i and
  * x^{n+1} = x^n + dt (u^n + u^{n+1}) / 2 (PySPH ISPHStep). */
 #include "isph/physics.h"
+#include "isph/porous.h"
 
 typedef struct grad {
   isph_real x, y;
 } grad;
 
-/* -(grad P)_i / rho_i by G2. */
+/* (P_j - P_i) - rhobar_ij g . (r_j - r_i): the pair's step of the reduced
+ * pressure of a porous scene (ppe.c: gravity goes with the pressure). */
+static isph_real reduced_step(const isph_sim *s, int i, int j) {
+  isph_real dx, dy; /* r_i - r_j */
+  isph_grid_delta(&s->grid, s->x[i], s->y[i], s->x[j], s->y[j], &dx, &dy);
+  return s->p[j] - s->p[i] + (s->rho[i] + s->rho[j]) / 2 * (s->prm.gravity[0] * dx + s->prm.gravity[1] * dy);
+}
+
 /* G_i q_i: the walls' part of sum_w V_w (P_w - P_i) grad W / rho_i. */
 static grad wall_part(const isph_sim *s, int i, isph_real dt) {
   const isph_real *G = s->gw + 4 * i;
@@ -49,13 +57,16 @@ static int has_kgc(const isph_sim *s, int i) {
 static grad difference(const isph_sim *s, int i, int complete, isph_real dt, grad *fluid) {
   const isph_grid *g = &s->grid;
   isph_real sx = 0, sy = 0, cx = 0, cy = 0;
+  const int porous = ISPH_SIM_POROUS(s);
+  const isph_real mu = isph_sim_mobility(s, i);
+  isph_real px = 0, py = 0; /* porous: the same sum with the plain pressure steps */
   grad a;
   long k;
   for (k = g->row[i]; k < g->row[i + 1]; k++) {
     int j = g->col[k];
     isph_real vj, dp;
     if (j >= s->n_fluid) continue; /* walls: G_i q_i */
-    vj = s->m[j] / s->rho[j];
+    vj = isph_sim_volume(s, j);
     /* the pair's pressure step taken with the PPE's mobility, (grad P / rho)_i =
      * sum_j V_j kbar_ij (P_j - P_i) grad W_ij, kbar_ij = 2 / (rho_i + rho_j)
      * (ppe.c; Cleary & Monaghan 1999), written here as rho_i kbar_ij (P_j - P_i)
@@ -65,7 +76,19 @@ static grad difference(const isph_sim *s, int i, int complete, isph_real dt, gra
      * to a 1 % density step, every step (the smoothed gradient of the kinked
      * hydrostatic P over the particle's own density), and that forcing grew a
      * row-wise mode the divergence does not see. Exactly 1 at one density. */
-    dp = (s->p[j] - s->p[i]) * (2 * s->rho[i] / (s->rho[i] + s->rho[j]));
+    if (porous) /* the same with the reduced gradient grad P - rho g (ppe.c) and the porous
+                 * pair mobility, per unit mobility mu_i (the corrector multiplies by it):
+                 * mu_i times this sum is sum_j V_j kbar_ij (step of P - rho g.r) grad W, the
+                 * flux the PPE balances, continuous across a porous interface where grad P
+                 * jumps by the mobility ratio (with a plain gradient the column of
+                 * cases/darcy_column.case lost 5 % of its flux on the plug's faces) */
+    {
+      isph_real w = s->rho[i] * isph_porous_pair_mobility(s, i, j) / mu;
+      dp = reduced_step(s, i, j) * w;
+      px += vj * (s->p[j] - s->p[i]) * w * s->pgx[k];
+      py += vj * (s->p[j] - s->p[i]) * w * s->pgy[k];
+    } else
+      dp = (s->p[j] - s->p[i]) * (2 * s->rho[i] / (s->rho[i] + s->rho[j]));
     sx += vj * dp * s->pgx[k];
     sy += vj * dp * s->pgy[k];
     cx += vj * s->pgx[k];
@@ -80,6 +103,22 @@ static grad difference(const isph_sim *s, int i, int complete, isph_real dt, gra
     fluid->y = L[2] * sx + L[3] * sy;
     a.x = -fluid->x;
     a.y = -fluid->y;
+    return a;
+  }
+  if (porous) {
+    /* no usable fluid support (a few neighbours, or none: a splash drop): the
+     * reduced steps would leave the particle without gravity, so the plain
+     * pressure gradient, the walls' ghosts P_w - P_i = rho_i (q_i + g).(r_w - r_i)
+     * and gravity itself */
+    const isph_real *G = s->gw + 4 * i;
+    grad w = wall_part(s, i, dt);
+    isph_real gx = s->prm.gravity[0], gy = s->prm.gravity[1];
+    px /= s->rho[i];
+    py /= s->rho[i];
+    fluid->x = px - gx;
+    fluid->y = py - gy;
+    a.x = -(px + w.x + G[0] * gx + G[1] * gy) + gx;
+    a.y = -(py + w.y + G[2] * gx + G[3] * gy) + gy;
     return a;
   }
   fluid->x = sx;
@@ -130,9 +169,16 @@ static grad symmetric(const isph_sim *s, int i, isph_real dt, grad *fluid) {
  * Walls (ghost density rho_i, volume taken as V_i) add 2 P_i S_i / rho_i + G_i q_i
  * as for G1. */
 static isph_real pair_weight(const isph_sim *s, int kind, int i, int j) {
-  isph_real ri = s->rho[i], rj = s->rho[j], vi = s->m[i] / ri, vj = s->m[j] / rj, pt;
+  isph_real ri = s->rho[i], rj = s->rho[j], vi, vj, pt;
   if (kind == ISPH_PGRAD_SUM) return s->m[i] * s->m[j] * (s->p[i] + s->p[j]) / (ri * rj);
   pt = (rj * s->p[i] + ri * s->p[j]) / (ri + rj);
+  if (kind == ISPH_PGRAD_DENSITY_WEIGHTED && ISPH_SIM_POROUS(s)) { /* G6 */
+    vi = isph_sim_volume(s, i);
+    vj = isph_sim_volume(s, j);
+    return s->eta[i] * s->eta[j] * (vi * vi + vj * vj) * pt;
+  }
+  vi = s->m[i] / ri;
+  vj = s->m[j] / rj;
   return (vi * vi + vj * vj) * pt; /* G5; G6 with eta_i = eta_j = 1 */
 }
 
@@ -151,6 +197,22 @@ static grad conservative(const isph_sim *s, int kind, int i, isph_real dt, grad 
   }
   sx /= s->m[i];
   sy /= s->m[i];
+  if (kind == ISPH_PGRAD_DENSITY_WEIGHTED && ISPH_SIM_POROUS(s)) {
+    /* G6 is -(eta/rho) grad P: per unit eta_i, and gravity, which a porous
+     * scene keeps out of u* (ppe.c), added: -(grad P / rho - g); the walls'
+     * ghosts continue the reduced gradient q_i (pairs.c), P_w - P_i =
+     * rho_i (q_i + g).(r_w - r_i) */
+    const isph_real *G = s->gw + 4 * i;
+    sx /= s->eta[i];
+    sy /= s->eta[i];
+    w.x += G[0] * s->prm.gravity[0] + G[1] * s->prm.gravity[1];
+    w.y += G[2] * s->prm.gravity[0] + G[3] * s->prm.gravity[1];
+    fluid->x = sx - s->prm.gravity[0];
+    fluid->y = sy - s->prm.gravity[1];
+    a.x = -sx - 2 * s->p[i] / s->rho[i] * s->swx[i] - w.x + s->prm.gravity[0];
+    a.y = -sy - 2 * s->p[i] / s->rho[i] * s->swy[i] - w.y + s->prm.gravity[1];
+    return a;
+  }
   fluid->x = sx;
   fluid->y = sy;
   a.x = -sx - 2 * s->p[i] / s->rho[i] * s->swx[i] - w.x;
@@ -179,6 +241,11 @@ void isph_pgrad_accel(const isph_sim *s, isph_real dt, isph_real *ax, isph_real 
   int i;
   for (i = 0; i < s->n_fluid; i++) {
     grad fluid, a = operator_accel(s, i, dt, &fluid);
+    if (ISPH_SIM_POROUS(s)) { /* -(mu/rho) grad P, mu = eta d (seed eq. 1b, drag folded in) */
+      isph_real mu = isph_sim_mobility(s, i);
+      a.x *= mu;
+      a.y *= mu;
+    }
     ax[i] = a.x;
     ay[i] = a.y;
   }
@@ -199,6 +266,11 @@ void isph_pgrad_correct_and_move(isph_sim *s, isph_real dt) {
   for (i = 0; i < nf; i++) {
     grad fluid;
     grad a = operator_accel(s, i, dt, &fluid);
+    if (ISPH_SIM_POROUS(s)) { /* -(mu/rho) grad P, mu = eta d (seed eq. 1b, drag folded in) */
+      isph_real mu = isph_sim_mobility(s, i);
+      a.x *= mu;
+      a.y *= mu;
+    }
     s->ax[i] = a.x;
     s->ay[i] = a.y;
     /* grad P for the walls' ghosts of the next step: the fluid's own estimate
@@ -210,8 +282,13 @@ void isph_pgrad_correct_and_move(isph_sim *s, isph_real dt) {
     isph_real un = s->us[i] + dt * s->ax[i], vn = s->vs[i] + dt * s->ay[i];
     s->ax[i] = (un - s->u[i]) / dt; /* total acceleration, for the next dt */
     s->ay[i] = (vn - s->v[i]) / dt;
-    s->x[i] += dt * un;
-    s->y[i] += dt * vn;
+    if (ISPH_SIM_POROUS(s)) { /* with the seepage velocity u_d / eta (PHYSICS §2.2 step 10, eta^n) */
+      s->x[i] += dt * un / s->eta[i];
+      s->y[i] += dt * vn / s->eta[i];
+    } else {
+      s->x[i] += dt * un;
+      s->y[i] += dt * vn;
+    }
     s->u[i] = un;
     s->v[i] = vn;
     if (g->periodic[0]) s->x[i] = wrap(s->x[i], g->lo[0], g->length[0]);

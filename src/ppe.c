@@ -31,6 +31,7 @@
  * In every case the matrix is symmetric positive (semi-)definite and CG
  * applies. */
 #include "isph/physics.h"
+#include "isph/porous.h"
 
 static isph_real divergence(const isph_sim *s, int i) {
   const isph_grid *g = &s->grid;
@@ -40,10 +41,30 @@ static isph_real divergence(const isph_sim *s, int i) {
     int j = g->col[k];
     isph_real vj;
     if (j >= s->n_fluid) continue;
-    vj = s->m[j] / s->rho[j];
+    vj = isph_sim_volume(s, j);
     d += vj * ((s->us[j] - s->us[i]) * s->pgx[k] + (s->vs[j] - s->vs[i]) * s->pgy[k]);
   }
   return d;
+}
+
+/* Porous scenes: gravity shares the factor eta with the pressure in seed eq.
+ * (1b), -(eta/rho) grad P + eta g = -(eta/rho)(grad P - rho g), and the
+ * projection works on the reduced gradient grad P - rho g, taken pairwise,
+ *   (P_j - P_i) - rhobar_ij g . (r_j - r_i),  rhobar_ij = (rho_i + rho_j)/2,
+ * in the PPE and in the corrector (pgrad.c): u** carries no gravity, so
+ *   sum_j a_ij [(P_i - P_j) - rhobar_ij g . (r_i - r_j)] = -div(u**)_i / dt,
+ * and the pair's gravity part moves to the right-hand side (returned here).
+ * The hydrostatic pressure then solves the PPE exactly across any porous
+ * interface and a porous layer at rest stays at rest; with gravity in u** as
+ * dt eta d g, non-uniform across the interface, the difference-form
+ * divergence and the Laplacian disagree there and drive a flow. The walls'
+ * ghosts continue the reduced gradient (pairs.c), so they add mu_i q_i . H_i
+ * as without porosity. Pairwise differences keep a column periodic along g
+ * well defined. */
+static isph_real porous_gravity(const isph_sim *s, int i, int j, isph_real a) {
+  isph_real dx, dy;
+  isph_grid_delta(&s->grid, s->x[i], s->y[i], s->x[j], s->y[j], &dx, &dy);
+  return a * (s->rho[i] + s->rho[j]) / 2 * (s->prm.gravity[0] * dx + s->prm.gravity[1] * dy);
 }
 
 static void dirichlet_row(isph_sim *s, int i) {
@@ -54,11 +75,21 @@ static void dirichlet_row(isph_sim *s, int i) {
   s->p[i] = 0;
 }
 
+/* Pair coefficient kbar_ij: 2 / (rho_i + rho_j), the harmonic mean of 1/rho;
+ * in a porous scene the harmonic mean of the mobilities eta d / rho
+ * (porous.c), which keeps the normal flux continuous across a diffuse porous
+ * interface (PHYSICS §3.1). */
+static isph_real pair_mobility(const isph_sim *s, int i, int j) {
+  if (ISPH_SIM_POROUS(s)) return isph_porous_pair_mobility(s, i, j);
+  return 2 / (s->rho[i] + s->rho[j]);
+}
+
 static void interior_row(isph_sim *s, int i, isph_real dt) {
   const isph_grid *g = &s->grid;
   const int explicit_fs = s->prm.free_surface == ISPH_FS_EXPLICIT;
   const int pinned = s->prm.free_surface == ISPH_FS_NONE; /* column 0 eliminated */
-  isph_real vi = s->m[i] / s->rho[i], diag = 0, sum_a = 0, qx, qy;
+  isph_real vi = isph_sim_volume(s, i), diag = 0, sum_a = 0, qx, qy, grav = 0;
+  int graded = 0; /* porous: the porosity varies over the support */
   long k, kd = g->row[i];
   for (k = g->row[i]; k < g->row[i + 1]; k++) {
     int j = g->col[k];
@@ -67,13 +98,17 @@ static void interior_row(isph_sim *s, int i, isph_real dt) {
       kd = k;
       continue;
     }
-    a = -2 * (s->m[j] / s->rho[j]) * (2 / (s->rho[i] + s->rho[j])) * s->plf[k];
+    a = -2 * isph_sim_volume(s, j) * pair_mobility(s, i, j) * s->plf[k];
     sum_a += a;
     if (j >= s->n_fluid) { /* wall: no unknown, see H_i */
       s->mat[k] = 0;
       continue;
     }
     diag += vi * a;
+    if (ISPH_SIM_POROUS(s)) {
+      grav += porous_gravity(s, i, j, a);
+      if (isph_fabs(s->eta[j] - s->eta[i]) > ISPH_R(1e-3)) graded = 1;
+    }
     s->mat[k] = (explicit_fs && s->surface[j]) || (pinned && j == 0) ? 0 : -vi * a;
   }
   if (s->prm.free_surface == ISPH_FS_IMPLICIT && s->divr[i] < s->prm.fs_implicit_limit) {
@@ -86,6 +121,19 @@ static void interior_row(isph_sim *s, int i, isph_real dt) {
   }
   s->mat[kd] = diag;
   isph_pairs_wall_gradient(s, i, dt, &qx, &qy);
+  if (ISPH_SIM_POROUS(s)) { /* gravity as above; the wall ghosts carry mu_i q_i (pairs.c); the
+                             * volume source moves particles by dt^2 grad P / (rho (1 + dt c)),
+                             * eta_i times less than the mobility says */
+    isph_real mu = isph_sim_mobility(s, i);
+    s->rhs[i] = vi * (-divergence(s, i) / dt + grav + mu * (qx * s->hwx[i] + qy * s->hwy[i]));
+    /* not on a porous interface: there the kernel sum of a well-spaced set is
+     * not phi_full (V_j = m_j / (eta_j rho_j) varies over the support), and the
+     * source pushed the particles crossing a plug out of Darcy's law (10-20 %) */
+    if (s->divr[i] >= s->prm.fs_implicit_limit && !graded)
+      s->rhs[i] += vi * s->eta[i] * s->prm.volume_relaxation * (s->phi[i] - s->phi_full) /
+                   (s->phi_full * dt * dt);
+    return;
+  }
   s->rhs[i] = vi * (-divergence(s, i) / dt + qx * s->hwx[i] + qy * s->hwy[i]);
   if (s->divr[i] >= s->prm.fs_implicit_limit) /* full support: volume source */
     s->rhs[i] += vi * s->prm.volume_relaxation * (s->phi[i] - s->phi_full) / (s->phi_full * dt * dt);

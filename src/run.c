@@ -76,11 +76,13 @@ static double gauge_level(const isph_sim *s, isph_real gx) {
   return (double)top;
 }
 
+/* The rightmost fluid particle; in a two-fluid scene the rightmost with
+ * C > 1/2 (the head of the dense current of a lock exchange). */
 static double front_x(const isph_sim *s) {
   isph_real f = s->prm.domain[0];
   int i;
   for (i = 0; i < s->n_fluid; i++)
-    if (s->x[i] > f) f = s->x[i];
+    if (s->x[i] > f && (!s->c || s->c[i] > ISPH_R(0.5))) f = s->x[i];
   return (double)f;
 }
 
@@ -400,8 +402,10 @@ static isph_status png_body(isph_writer *w, isph_sim *s, const void *ctx, isph_e
   isph_run_image_size(&s->prm, &width, &height);
   for (i = 0; i < s->n; i++) {
     val[i] = s->prm.png_field == 1 ? isph_sqrt(s->u[i] * s->u[i] + s->v[i] * s->v[i]) : s->p[i];
+    if (s->prm.png_field == 2) val[i] = s->c && i < s->n_fluid ? s->c[i] : 0; /* C in [0, 1] */
     if (i < s->n_fluid && val[i] > vmax) vmax = val[i];
   }
+  if (s->prm.png_field == 2) vmax = 1;
   st = isph_png_render(o->image, width, height, s->prm.domain, s->n, s->x, s->y, val, 0, vmax, s->kind,
                        s->prm.dx / 2, err);
   if (!st) st = isph_png_colorbar(o->image, width, height, width - 18, 8, 10, height / 3, err);

@@ -1,5 +1,6 @@
 /* Scene set-up: count and lay out particles, carve every array from the arena. */
 #include "isph/sim.h"
+#include "isph/porous.h"
 
 #include <string.h>
 
@@ -98,6 +99,10 @@ static isph_status carve(isph_sim *s, isph_arena *a, isph_error *err) {
 #if ISPH_WITH_MULTIFLUID
   if (s->prm.n_scalar > 0) TAKE(s->c, n, "concentration");
 #endif
+  if (ISPH_WITH_POROUS && s->prm.n_porous > 0) {
+    TAKE(s->eta, n, "porosity");
+    TAKE(s->dfac, nf, "drag factor");
+  }
 #if ISPH_WITH_SPS
   if (s->prm.sps) {
     TAKE(s->nut, nf, "SPS eddy viscosity");
@@ -292,12 +297,12 @@ static isph_real initial_c(const isph_params *p, isph_real x, isph_real y) {
 
 static void lay_out(isph_sim *s) {
   const isph_params *p = &s->prm;
-  int nx, ny, i, j, kf = 0, kw = s->n_fluid;
+  int nx, ny, i, j, k, kf = 0, kw = s->n_fluid;
   isph_real mass = p->rho * p->dx * p->dx;
   lattice_size(p, &nx, &ny);
   for (j = 0; j < ny; j++)
     for (i = 0; i < nx; i++) {
-      int c = classify(p, i, j), k;
+      int c = classify(p, i, j);
       if (c == 0) continue;
       k = c == 1 ? kf++ : kw++;
       lattice_point(p, i, j, &s->x[k], &s->y[k]);
@@ -313,7 +318,12 @@ static void lay_out(isph_sim *s) {
           s->m[k] = s->rho[k] * p->dx * p->dx;
         }
       }
+      /* inside a porous zone the lattice cell holds fluid in its pores only:
+       * m = eta rho dx^2, so that V = m / (eta rho) = dx^2 (PHYSICS §7.2) */
+      if (s->eta && c == 1) s->m[k] *= isph_porous_at(p, s->kern.h, s->x[k], s->y[k], NULL);
     }
+  isph_porous_update(s);
+  for (k = 0; s->dfac && k < s->n_fluid; k++) s->dfac[k] = 1;
 }
 
 /* Sums over a full lattice of spacing dx around a particle (the particle's

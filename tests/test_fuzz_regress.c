@@ -107,7 +107,7 @@ static void test_seed_corpus(void **state) {
     {
       int got = fuzz_case_run(buf, len);
       printf("  stage %d  %s\n", got, path);
-#if ISPH_WITH_MULTIFLUID && ISPH_WITH_SPS
+#if ISPH_WITH_MULTIFLUID && ISPH_WITH_SPS && ISPH_WITH_POROUS
       assert_true(got >= FUZZ_SETUP_FAILED); /* parsed and checked */
 #else
       assert_true(got >= FUZZ_CHECK_FAILED); /* parsed; a model compiled out is refused at the check */
