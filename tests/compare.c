@@ -1,4 +1,4 @@
-/* make compare: every pressure-gradient operator on three scenes, one table.
+/* make compare: every pressure-gradient operator on four scenes, one table.
  *
  *   stratified tank  cases/stratified_rest.case  spurious speed: max over the steps ending at
  *                    t >= settle of the largest fluid speed, also over sqrt(g' H)
@@ -8,6 +8,7 @@
  *                    where it is first 1 H past to the one where it is first 3 H past (the slumping
  *                    phase); the same for the light current along the surface (the hindmost C < 1/2
  *                    particle in the upper half); the run stops once both fronts are 3 H past
+ *   lock, rigid lid  cases/lock_exchange_lid.case  the same, the free surface replaced by a lid
  *   momentum box     cases/momentum_tank.case    drift: max over the steps of
  *                    |sum m u(t) - sum m u(0) - t sum m (g + f)| / sum m |u(0)|
  * and for every run: time-mean of the mean |div u| after projection (isph_stats.mean_div), max of
@@ -38,9 +39,12 @@
 #define MAX_OPS 16
 #define MAX_SETS 32
 
-typedef enum scene { STRAT = 0, LOCK = 1, MOM = 2, N_SCENES = 3 } scene;
-static const char *const scene_name[N_SCENES] = {"stratified_rest", "lock_exchange", "momentum_tank"};
-static const char *const scene_key[N_SCENES] = {"strat", "lock", "mom"};
+typedef enum scene { STRAT = 0, LOCK = 1, LID = 2, MOM = 3, N_SCENES = 4 } scene;
+static const char *const scene_name[N_SCENES] = {"stratified_rest", "lock_exchange", "lock_exchange_lid",
+                                                 "momentum_tank"};
+static const char *const scene_key[N_SCENES] = {"strat", "lock", "lid", "mom"};
+/* the two lock exchanges, under the free surface and under a rigid lid, are measured alike */
+#define IS_LOCK(sc) ((sc) == LOCK || (sc) == LID)
 
 typedef enum outcome { RUN_OK = 0, RUN_FAILED, RUN_TIMEOUT, RUN_CRASHED, RUN_SETUP } outcome;
 static const char *const outcome_name[] = {"ok", "failed", "timeout", "crashed", "setup"};
@@ -138,7 +142,7 @@ static void observe(const options *o, scene sc, const isph_sim *s, context *cx, 
   /* the maxima start as NaN: !(x <= NaN) lets the first sample in */
   if (sc == STRAT && s->t >= o->strat_settle && !((double)st->max_speed <= r->u_spur))
     r->u_spur = (double)st->max_speed;
-  if (sc == LOCK) {
+  if (IS_LOCK(sc)) {
     a = cmp_front_x(s, cx->bed, cx->H);
     b = cmp_surface_front_x(s, cx->bed, cx->H);
     series_push(&cx->q, s->t, a - cx->x_gate, cx->x_gate - b);
@@ -154,7 +158,7 @@ static void observe(const options *o, scene sc, const isph_sim *s, context *cx, 
   if (!cx->ser) return;
   fprintf(cx->ser, "%.9g,%.6g,%d,%.6g,%.6g,%.6g", s->t, (double)s->dt, st->cg_iterations, (double)st->mean_div,
           (double)st->max_div, (double)st->max_speed);
-  if (sc == LOCK) fprintf(cx->ser, ",%.9g,%.9g", a, b);
+  if (IS_LOCK(sc)) fprintf(cx->ser, ",%.9g,%.9g", a, b);
   if (sc == MOM) fprintf(cx->ser, ",%.9g", a);
   fprintf(cx->ser, "\n");
 }
@@ -185,7 +189,7 @@ static isph_sim *setup(const options *o, scene sc, const char *op, double end, c
   cx->scale = cmp_momentum_scale(s);
   if (sc == MOM && !(cx->scale > 0))
     snprintf(r->note, sizeof r->note, "the initial state is at rest: no momentum scale");
-  else if (sc == LOCK)
+  else if (IS_LOCK(sc))
     cmp_lock_gate(&p, &cx->x_gate, r->note, (int)sizeof r->note); /* the note says why it is not a lock */
   if (r->note[0]) {
     tu_sim_free(s);
@@ -195,12 +199,12 @@ static isph_sim *setup(const options *o, scene sc, const char *op, double end, c
   cx->ser = fopen(path, "w");
   if (cx->ser)
     fprintf(cx->ser, "t,dt,cg_iters,mean_div,max_div,max_speed%s\n",
-            sc == LOCK ? ",front_bed_x,front_surface_x" : sc == MOM ? ",momentum_drift" : "");
+            IS_LOCK(sc) ? ",front_bed_x,front_surface_x" : sc == MOM ? ",momentum_drift" : "");
   return s;
 }
 
 static void run_child(const options *o, scene sc, const char *op, int fd) {
-  double end = sc == STRAT ? o->strat_end : sc == LOCK ? o->lock_end : o->mom_end, t0 = isph_port_clock();
+  double end = sc == STRAT ? o->strat_end : IS_LOCK(sc) ? o->lock_end : o->mom_end, t0 = isph_port_clock();
   context cx;
   isph_sim *s;
   report r;
@@ -230,7 +234,7 @@ static void run_child(const options *o, scene sc, const char *op, int fd) {
     }
     r.clock += isph_port_clock() - c0; /* completed steps only */
     observe(o, sc, s, &cx, &r);
-    if (sc == LOCK && r.travel_H >= o->lock_to && r.travel_surf_H >= o->lock_to) break; /* both windows closed */
+    if (IS_LOCK(sc) && r.travel_H >= o->lock_to && r.travel_surf_H >= o->lock_to) break; /* both windows closed */
     if (isph_port_clock() - t0 > o->budget) {
       r.outcome = RUN_TIMEOUT;
       snprintf(r.note, sizeof r.note, "stopped at the budget of %g s wall clock (COMPARE_BUDGET)", o->budget);
@@ -238,7 +242,7 @@ static void run_child(const options *o, scene sc, const char *op, int fd) {
     }
     send(fd, &r);
   }
-  if (sc == LOCK) {
+  if (IS_LOCK(sc)) {
     fit_front(&cx.q, cx.q.bed, o, cx.H, r.u_scale, r.travel_H, "bed", &r.fr, r.note, sizeof r.note);
     fit_front(&cx.q, cx.q.surf, o, cx.H, r.u_scale, r.travel_surf_H, "surface", &r.fr_surf, r.note, sizeof r.note);
   }
@@ -331,8 +335,8 @@ static void cells(const report *r, scene sc, const char *op, char cell[][160]) {
   snprintf(cell[4], 160, "%ld", r->steps);
   num(cell[5], 160, sc == STRAT ? r->u_spur : NAN, "%.3e");
   num(cell[6], 160, sc == STRAT ? r->u_spur / r->u_scale : NAN, "%.3e");
-  num(cell[7], 160, sc == LOCK ? r->fr : NAN, "%.4f");
-  num(cell[8], 160, sc == LOCK ? r->fr_surf : NAN, "%.4f");
+  num(cell[7], 160, IS_LOCK(sc) ? r->fr : NAN, "%.4f");
+  num(cell[8], 160, IS_LOCK(sc) ? r->fr_surf : NAN, "%.4f");
   num(cell[9], 160, sc == MOM ? r->drift : NAN, "%.3e");
   num(cell[10], 160, r->mean_div_sum / steps, "%.3e");
   num(cell[11], 160, r->steps > 0 ? r->max_div : NAN, "%.3e");
@@ -384,14 +388,14 @@ static void write_tables(const options *o, report rep[][MAX_OPS]) {
 
 static void usage(FILE *f) {
   fprintf(f,
-          "usage: compare [--out DIR] [--cases-dir DIR] [--ops a,b,...] [--scenes strat,lock,mom]\n"
+          "usage: compare [--out DIR] [--cases-dir DIR] [--ops a,b,...] [--scenes strat,lock,lid,mom]\n"
           "               [--strat-end T] [--strat-settle T] [--lock-end T] [--lock-window A B]\n"
           "               [--mom-end T] [--budget S] [--set KEY=VALUE]...\n"
           "Runs every pressure-gradient operator (solver.pressure_gradient) on the stratified tank, the\n"
           "lock exchange and the momentum box; writes DIR/compare.csv and DIR/compare.md.\n"
           "  --out DIR          output folder (default build/compare; must exist)\n"
           "  --ops LIST         operators (default: every name the case key accepts)\n"
-          "  --scenes LIST      scenes to run (default strat,lock,mom)\n"
+          "  --scenes LIST      scenes to run (default strat,lock,lid,mom)\n"
           "  --strat-end T      stratified tank: run to T s (default 1)\n"
           "  --strat-settle T   stratified tank: spurious speed from the steps ending at t >= T (default 0.5)\n"
           "  --lock-end T       lock exchange: at most to T s (default 8)\n"

@@ -14,7 +14,7 @@
 #   COMPARE_LOCK_FROM=1 COMPARE_LOCK_TO=3   slumping window, in depths H past the gate
 #   COMPARE_MOM_END=4       momentum box: run length
 #   COMPARE_BUDGET=300      wall-clock seconds per run before it is stopped (recorded as timeout)
-#   COMPARE_OPS=a,b         only these operators (default: all); COMPARE_SCENES=strat,lock,mom
+#   COMPARE_OPS=a,b         only these operators (default: all); COMPARE_SCENES=strat,lock,lid,mom
 #   COMPARE_SETS='k=v ...'  case keys for every run (e.g. 'dx=0.005')
 COMPARE_OUT ?= $(BUILD)/compare
 COMPARE_STRAT_END ?= 1
@@ -25,7 +25,7 @@ COMPARE_LOCK_TO ?= 3
 COMPARE_MOM_END ?= 4
 COMPARE_BUDGET ?= 300
 COMPARE_OPS ?=
-COMPARE_SCENES ?= strat,lock,mom
+COMPARE_SCENES ?= strat,lock,lid,mom
 COMPARE_SETS ?=
 COMPARE = $(BUILD)/tests/compare
 COMPARE_OBJ = $(BUILD)/tests/compare.o $(BUILD)/tests/compare_metrics.o

@@ -50,8 +50,10 @@ static void test_lid_froude(void **state) {
    * above, the full-depth experiments of Shin, Dalziel & Linden (2004) below.
    * At 20 particles over the depth the head is 0.2 % slower than that band
    * (Fr = 0.439): the lower bound asserted is 0.42, 5 % under the
-   * experiments, for the numerical dissipation of a head 10 particles high. */
-  assert_true(fr >= 0.42 && fr <= 0.50);
+   * experiments, for the numerical dissipation of a head 10 particles high.
+   * In float the PPE is solved to 100 eps = 1.2e-5 only (ppe.c) and the head
+   * is 4 % slower again (Fr = 0.420): 0.40 there. */
+  assert_true(fr >= (ISPH_REAL_FLOAT ? 0.40 : 0.42) && fr <= 0.50);
   tu_sim_free(s);
 }
 
