@@ -5,8 +5,7 @@
  * fluid particle inside a wall or outside the domain after any step. Where
  * the method cannot run a setting, the solver must refuse it with a message
  * naming the key (test_refusals). README "Stability at the extremes" lists
- * every extreme with its measured outcome. Porous extremes wait for the
- * porous model (issue 5). */
+ * every extreme with its measured outcome. */
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -125,6 +124,8 @@ static void run_refused(const extreme *e, isph_status code, const char *says) {
 #define DAM "cases/dam_break_small.case"
 #define STRAT "cases/stratified_rest.case"
 #define LOCK "cases/lock_exchange.case"
+#define LAYER "cases/porous_layer_rest.case"
+#define PDAM "cases/porous_dam_break.case"
 
 /* two fluids: the concentration model with a density ratio near 1 and large */
 static void test_density_ratio(void **state) {
@@ -138,6 +139,24 @@ static void test_density_ratio(void **state) {
   (void)state;
 #if !ISPH_WITH_MULTIFLUID
   skip(); /* the two-fluid model is compiled out of this build */
+#endif
+  for (k = 0; k < sizeof e / sizeof e[0]; k++) run_extreme(&e[k]);
+}
+
+/* porous media at porosity 0.1 and 0.99, permeability down to 1e-12 m^2:
+ * K = eta^2 d50^2 / (alpha (1 - eta)^2) (the layer, seed law) or eta^3 ...
+ * (the dam, Kozeny-Carman); d50 is chosen to give K = 1.0e-12 m^2 at eta = 0.1 */
+static void test_porosity(void **state) {
+  static const extreme e[] = {
+      {"porous layer, eta 0.1, K 1.0e-12 m^2", LAYER, {"porous.1=-1 -1 1 0.04 0.1 1.1e-4 150", NULL}, 0.3, 100000},
+      {"porous layer, eta 0.99", LAYER, {"porous.1=-1 -1 1 0.04 0.99 0.01 150", NULL}, 0.3, 100000},
+      {"porous dam, eta 0.1, K 1.0e-12 m^2", PDAM, {"porous.1=0.30 -1 0.59 1 0.1 3.49e-4 150", NULL}, 0.3, 100000},
+      {"porous dam, eta 0.99", PDAM, {"porous.1=0.30 -1 0.59 1 0.99 0.0159 150", NULL}, 0.3, 100000},
+  };
+  size_t k;
+  (void)state;
+#if !ISPH_WITH_POROUS
+  skip(); /* the porous model is compiled out of this build */
 #endif
   for (k = 0; k < sizeof e / sizeof e[0]; k++) run_extreme(&e[k]);
 }
@@ -234,7 +253,8 @@ static void test_models_compiled_out(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_density_ratio), cmocka_unit_test(test_viscosity), cmocka_unit_test(test_cfl),
+      cmocka_unit_test(test_density_ratio), cmocka_unit_test(test_porosity),  cmocka_unit_test(test_viscosity),
+      cmocka_unit_test(test_cfl),
       cmocka_unit_test(test_resolution),    cmocka_unit_test(test_geometry),  cmocka_unit_test(test_refusals),
       cmocka_unit_test(test_models_compiled_out),
   };
