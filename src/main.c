@@ -185,7 +185,7 @@ static int load_case(const cli *c, isph_params *p, isph_error *err) {
 /* Bytes per model: the arrays a model carves (sim.c names them), the rest
  * is the single-fluid core. */
 typedef struct model_bytes {
-  size_t core, scalar, sps, kgc;
+  size_t core, scalar, sps, kgc, porous;
 } model_bytes;
 
 static void note_line(void *ctx, const char *what, size_t bytes) {
@@ -194,6 +194,7 @@ static void note_line(void *ctx, const char *what, size_t bytes) {
   if (!strcmp(what, "concentration")) mb->scalar += bytes;
   else if (!strncmp(what, "SPS ", 4)) mb->sps += bytes;
   else if (!strcmp(what, "kernel-gradient correction")) mb->kgc += bytes;
+  else if (!strcmp(what, "porosity") || !strcmp(what, "drag factor")) mb->porous += bytes;
   else mb->core += bytes;
 }
 
@@ -222,7 +223,7 @@ static int cmd_info(const cli *c, const isph_params *p, isph_error *err) {
                              "sum (G3)", "Hu & Adams density-weighted (G5)", "modified density-weighted (G6)"};
   int nf, nw;
   size_t bytes;
-  model_bytes mb = {0, 0, 0, 0};
+  model_bytes mb = {0, 0, 0, 0, 0};
   isph_status st = isph_sim_count(p, &nf, &nw, err);
   if (st) return report(err);
   printf("case %s\n", c->case_file);
@@ -255,8 +256,7 @@ static int cmd_info(const cli *c, const isph_params *p, isph_error *err) {
   model_line("two fluids (concentration)", p->n_scalar > 0, ISPH_WITH_MULTIFLUID, "ISPH_WITH_MULTIFLUID", mb.scalar,
              bytes);
   model_line("SPS turbulence", p->sps, ISPH_WITH_SPS, "ISPH_WITH_SPS", mb.sps, bytes);
-  if (ISPH_WITH_POROUS) printf("  %-34s %12s (not written yet: issue 5)\n", "porous media", "0 bytes");
-  else model_line("porous media", 0, 0, "ISPH_WITH_POROUS", 0, bytes);
+  model_line("porous media", p->n_porous > 0, ISPH_WITH_POROUS, "ISPH_WITH_POROUS", mb.porous, bytes);
   printf("isph run also keeps a copy of the state from the start of each step, for the last good state\n"
          "of a failed run: %lu bytes (%.1f %% of the arena)\n",
          (unsigned long)snapshot_bytes(p, nf, nw), 100.0 * (double)snapshot_bytes(p, nf, nw) / (double)bytes);
