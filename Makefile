@@ -104,15 +104,23 @@ $(BUILD)/tests/test_%: $(BUILD)/tests/test_%.o $(TEST_SUPPORT_OBJ) $(LIB)
 $(BUILD)/tests/bench_%: $(BUILD)/tests/bench_%.o $(BUILD)/tests/testutil.o $(LIB) $(PORT_OBJ)
 	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ $^ $(LDLIBS)
 
-# Every test binary runs from the project root (they read cases/); the run
-# stops with a non-zero status if any test failed, after running them all.
+# Every test binary runs from the project root (they read cases/), each into
+# its own log, as many at once as make -j allows; the logs are then printed in
+# order and the run stops with a non-zero status if any test failed, after
+# running them all.
+TEST_LOG = $(addsuffix .log,$(TEST_BIN))
 test: check-cmocka $(TEST_BIN) $(BIN)
+	@rm -f $(TEST_LOG) $(addsuffix .failed,$(TEST_BIN))
+	@$(MAKE) --no-print-directory -k $(TEST_LOG)
 	@failed=0; for t in $(TEST_BIN); do \
-	  echo "== $$t"; \
-	  $(TEST_WRAP) $$t 2>&1 || failed=$$((failed + 1)); \
+	  echo "== $$t"; cat $$t.log; \
+	  if [ -e $$t.failed ]; then failed=$$((failed + 1)); fi; \
 	done; \
 	if [ $$failed -ne 0 ]; then echo "make test: $$failed test program(s) failed"; exit 1; fi; \
 	echo "make test: all $(words $(TEST_BIN)) test programs passed"
+
+$(BUILD)/tests/%.log: $(BUILD)/tests/%
+	@$(TEST_WRAP) $< > $@ 2>&1 || touch $<.failed
 
 bench: $(BENCH_BIN) $(BIN)
 	@for b in $(BENCH_BIN); do echo "== $$b"; $$b || exit 1; done
