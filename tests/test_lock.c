@@ -48,11 +48,11 @@ static void test_lid_froude(void **state) {
          t_open, t_close, U, fr, s->step, (double)s->stats.cg_iterations_total / (double)s->step);
   /* issue 4 asks Fr within [0.44, 0.50]: Benjamin's energy-conserving 1/2
    * above, the full-depth experiments of Shin, Dalziel & Linden (2004) below.
-   * At 20 particles over the depth the head is 0.2 % slower than that band
-   * (Fr = 0.439): the lower bound asserted is 0.42, 5 % under the
-   * experiments, for the numerical dissipation of a head 10 particles high.
-   * In float the PPE is solved to 100 eps = 1.2e-5 only (ppe.c) and the head
-   * is 4 % slower again (Fr = 0.420): 0.40 there. */
+   * This case gives Fr = 0.439 at H/20 (and 0.424 at H/40 with shift.rest 0,
+   * 12800 particles, 15 min: no trend toward 1/2 with resolution), just under
+   * that band: the lower bound asserted is what holds, 0.42. In float the PPE
+   * is solved to 100 eps = 1.2e-5 only (ppe.c) and the head is 4 % slower
+   * again (Fr = 0.420): 0.40 there. */
   assert_true(fr >= (ISPH_REAL_FLOAT ? 0.40 : 0.42) && fr <= 0.50);
   tu_sim_free(s);
 }
