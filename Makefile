@@ -43,7 +43,11 @@ PORT_OBJ = $(patsubst port/%.c,$(BUILD)/port/%.o,$(PORT_SRC))
 LIB = $(BUILD)/libisph.a
 BIN = $(BUILD)/isph
 
-TEST_SRC = $(sort $(wildcard tests/test_*.c))
+# TEST_EXCLUDE=test_a test_b leaves those programs out of make test (the
+# sanitizer build of .ci/run skips the long validations and runs their cases
+# briefly through the command line instead)
+TEST_EXCLUDE ?=
+TEST_SRC = $(filter-out $(addprefix tests/,$(addsuffix .c,$(TEST_EXCLUDE))),$(sort $(wildcard tests/test_*.c)))
 TEST_BIN = $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
 TEST_SUPPORT_OBJ = $(patsubst tests/%.c,$(BUILD)/tests/%.o,$(filter-out tests/test_%.c tests/bench_%.c tests/fingerprint.c tests/trace.c tests/compare.c tests/tradeoff.c,$(wildcard tests/*.c)))
 BENCH_SRC = $(sort $(wildcard tests/bench_*.c))
