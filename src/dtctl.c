@@ -13,7 +13,7 @@
  * either position update). */
 #include "isph/physics.h"
 
-#define TAPER_STEPS 8
+#define TAPER_STEPS 32
 
 static void extremes(const isph_sim *s, isph_real *umax2, isph_real *amax2, isph_real *pmax) {
   isph_real gx = s->prm.gravity[0] + s->prm.body_force[0];
@@ -55,7 +55,8 @@ isph_status isph_dt_next(isph_sim *s, isph_real *dt_out, isph_error *err) {
   /* reach time.end in equal steps, tapered over the last TAPER_STEPS: the
    * PPE's divergence and volume sources are divided by dt, so a sudden short
    * step kicks the particles (a still tank showed 5e-4 m/s on a last step of
-   * half the size, against 3e-5 m/s before it) */
+   * half the size, against 3e-5 m/s before it; 1.6e-4 m/s with a taper over 8
+   * steps, which changes dt by up to 1/8; 5.6e-5 m/s over 32, 1/32) */
   if (left > 0 && left < TAPER_STEPS * dt) {
     isph_real n = (isph_real)(int)(left / dt);
     if (n * dt < left) n += 1;

@@ -14,9 +14,9 @@
 #include "testutil.h"
 
 /* Max fluid speed over the steps ending at t in [settle, end]. The run's
- * time.end lies beyond: the steps tapered to land on time.end change dt, and
- * the volume source of the PPE (divided by dt^2) kicks a tank at rest there
- * (1.6e-4 m/s on the last steps; README "Status"). */
+ * time.end lies beyond, so the window holds no step of the taper onto
+ * time.end: a change of dt kicks a tank at rest (the volume source of the PPE
+ * is divided by dt^2; src/dtctl.c). */
 static double spurious_speed(const char *width, double settle, double end, double *mass_drift) {
   const char *sets[1];
   isph_params p;
