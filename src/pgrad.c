@@ -46,6 +46,24 @@ static grad wall_part(const isph_sim *s, int i, isph_real dt) {
   return w;
 }
 
+/* The porous difference sum with the plain pressure steps P_j - P_i in place
+ * of the reduced ones (the fallback of a particle without KGC support). */
+static grad plain_porous_sum(const isph_sim *s, int i, isph_real mu) {
+  const isph_grid *g = &s->grid;
+  grad sum = {0, 0};
+  long k;
+  for (k = g->row[i]; k < g->row[i + 1]; k++) {
+    int j = g->col[k];
+    isph_real vj, w;
+    if (j >= s->n_fluid) continue;
+    vj = isph_sim_volume(s, j);
+    w = s->rho[i] * isph_porous_pair_mobility(s, i, j) / mu;
+    sum.x += vj * (s->p[j] - s->p[i]) * w * s->pgx[k];
+    sum.y += vj * (s->p[j] - s->p[i]) * w * s->pgy[k];
+  }
+  return sum;
+}
+
 static int has_kgc(const isph_sim *s, int i) {
   return s->prm.pressure_gradient == ISPH_PGRAD_DIFFERENCE_KGC && s->kgc &&
          (s->kgc[4 * i] != 0 || s->kgc[4 * i + 3] != 0);
@@ -59,7 +77,6 @@ static grad difference(const isph_sim *s, int i, int complete, isph_real dt, gra
   isph_real sx = 0, sy = 0, cx = 0, cy = 0;
   const int porous = ISPH_SIM_POROUS(s);
   const isph_real mu = isph_sim_mobility(s, i);
-  isph_real px = 0, py = 0; /* porous: the same sum with the plain pressure steps */
   grad a;
   long k;
   for (k = g->row[i]; k < g->row[i + 1]; k++) {
@@ -82,12 +99,8 @@ static grad difference(const isph_sim *s, int i, int complete, isph_real dt, gra
                  * flux the PPE balances, continuous across a porous interface where grad P
                  * jumps by the mobility ratio (with a plain gradient the column of
                  * cases/darcy_column.case lost 5 % of its flux on the plug's faces) */
-    {
-      isph_real w = s->rho[i] * isph_porous_pair_mobility(s, i, j) / mu;
-      dp = reduced_step(s, i, j) * w;
-      px += vj * (s->p[j] - s->p[i]) * w * s->pgx[k];
-      py += vj * (s->p[j] - s->p[i]) * w * s->pgy[k];
-    } else
+      dp = reduced_step(s, i, j) * (s->rho[i] * isph_porous_pair_mobility(s, i, j) / mu);
+    else
       dp = (s->p[j] - s->p[i]) * (2 * s->rho[i] / (s->rho[i] + s->rho[j]));
     sx += vj * dp * s->pgx[k];
     sy += vj * dp * s->pgy[k];
@@ -111,10 +124,8 @@ static grad difference(const isph_sim *s, int i, int complete, isph_real dt, gra
      * pressure gradient, the walls' ghosts P_w - P_i = rho_i (q_i + g).(r_w - r_i)
      * and gravity itself */
     const isph_real *G = s->gw + 4 * i;
-    grad w = wall_part(s, i, dt);
-    isph_real gx = s->prm.gravity[0], gy = s->prm.gravity[1];
-    px /= s->rho[i];
-    py /= s->rho[i];
+    grad w = wall_part(s, i, dt), plain = plain_porous_sum(s, i, mu);
+    isph_real gx = s->prm.gravity[0], gy = s->prm.gravity[1], px = plain.x / s->rho[i], py = plain.y / s->rho[i];
     fluid->x = px - gx;
     fluid->y = py - gy;
     a.x = -(px + w.x + G[0] * gx + G[1] * gy) + gx;
@@ -237,15 +248,22 @@ static grad operator_accel(const isph_sim *s, int i, isph_real dt, grad *fluid) 
   }
 }
 
+/* The corrector's acceleration: -(mu_i / rho_i) grad P, mu = eta d in a
+ * porous scene (seed eq. 1b, drag folded in), 1 otherwise. */
+static grad corrector_accel(const isph_sim *s, int i, isph_real dt, grad *fluid) {
+  grad a = operator_accel(s, i, dt, fluid);
+  if (ISPH_SIM_POROUS(s)) {
+    isph_real mu = isph_sim_mobility(s, i);
+    a.x *= mu;
+    a.y *= mu;
+  }
+  return a;
+}
+
 void isph_pgrad_accel(const isph_sim *s, isph_real dt, isph_real *ax, isph_real *ay) {
   int i;
   for (i = 0; i < s->n_fluid; i++) {
-    grad fluid, a = operator_accel(s, i, dt, &fluid);
-    if (ISPH_SIM_POROUS(s)) { /* -(mu/rho) grad P, mu = eta d (seed eq. 1b, drag folded in) */
-      isph_real mu = isph_sim_mobility(s, i);
-      a.x *= mu;
-      a.y *= mu;
-    }
+    grad fluid, a = corrector_accel(s, i, dt, &fluid);
     ax[i] = a.x;
     ay[i] = a.y;
   }
@@ -265,12 +283,7 @@ void isph_pgrad_correct_and_move(isph_sim *s, isph_real dt) {
    * the pressures before any particle moves. */
   for (i = 0; i < nf; i++) {
     grad fluid;
-    grad a = operator_accel(s, i, dt, &fluid);
-    if (ISPH_SIM_POROUS(s)) { /* -(mu/rho) grad P, mu = eta d (seed eq. 1b, drag folded in) */
-      isph_real mu = isph_sim_mobility(s, i);
-      a.x *= mu;
-      a.y *= mu;
-    }
+    grad a = corrector_accel(s, i, dt, &fluid);
     s->ax[i] = a.x;
     s->ay[i] = a.y;
     /* grad P for the walls' ghosts of the next step: the fluid's own estimate

@@ -27,8 +27,7 @@ static void test_front_speed_fit(void **state) {
   (void)state;
   for (k = 0; k < N; k++) {
     double tk = dt * (k + 1), a;
-    r ^= r << 13; r ^= r >> 7; r ^= r << 17;
-    a = (double)(r >> 11) / 9007199254740992.0 - 0.5;
+    a = tu_uniform(&r);
     t[k] = tk;
     d_exact[k] = tk < ta ? U * tk * tk / (2 * ta) : U * (tk - ta / 2);
     d[k] = d_exact[k] + 4e-4 * a;
@@ -164,11 +163,6 @@ int main(void) {
       cmocka_unit_test(test_front_finder),
       cmocka_unit_test(test_momentum_budget),
   };
-#if !ISPH_WITH_MULTIFLUID /* config.h: the model is compiled out of this build */
-  (void)tests;
-  puts("[  SKIPPED ] the two-fluid model is compiled out of this build (ISPH_WITH_MULTIFLUID=0)");
-  return 0;
-#else
-  return cmocka_run_group_tests(tests, NULL, NULL);
-#endif
+  /* config.h: a build without the model has nothing to test here */
+  return TU_RUN_GROUP_IF(ISPH_WITH_MULTIFLUID, "the two-fluid model is compiled out of this build (ISPH_WITH_MULTIFLUID=0)", tests);
 }

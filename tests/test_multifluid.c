@@ -76,8 +76,8 @@ static isph_sim *jittered(double jitter, int random_fields) {
   assert_non_null(s);
   for (i = 0; i < s->n; i++) {
     double a, b;
-    r ^= r << 13; r ^= r >> 7; r ^= r << 17; a = (double)(r >> 11) / 9007199254740992.0 - 0.5;
-    r ^= r << 13; r ^= r >> 7; r ^= r << 17; b = (double)(r >> 11) / 9007199254740992.0 - 0.5;
+    a = tu_uniform(&r);
+    b = tu_uniform(&r);
     s->x[i] += (isph_real)(jitter * p.dx * a);
     s->y[i] += (isph_real)(jitter * p.dx * b);
     if (random_fields) {
@@ -157,11 +157,6 @@ int main(void) {
       cmocka_unit_test(test_conservative_operators),
       cmocka_unit_test(test_linear_pressure),
   };
-#if !ISPH_WITH_MULTIFLUID /* config.h: the model is compiled out of this build */
-  (void)tests;
-  puts("[  SKIPPED ] the two-fluid model is compiled out of this build (ISPH_WITH_MULTIFLUID=0)");
-  return 0;
-#else
-  return cmocka_run_group_tests(tests, NULL, NULL);
-#endif
+  /* config.h: a build without the model has nothing to test here */
+  return TU_RUN_GROUP_IF(ISPH_WITH_MULTIFLUID, "the two-fluid model is compiled out of this build (ISPH_WITH_MULTIFLUID=0)", tests);
 }

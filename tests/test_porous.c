@@ -137,8 +137,8 @@ static void test_g6_conservative_across_interface(void **state) {
   assert_non_null(s);
   for (i = 0; i < s->n; i++) {
     double a, b;
-    r ^= r << 13; r ^= r >> 7; r ^= r << 17; a = (double)(r >> 11) / 9007199254740992.0 - 0.5;
-    r ^= r << 13; r ^= r >> 7; r ^= r << 17; b = (double)(r >> 11) / 9007199254740992.0 - 0.5;
+    a = tu_uniform(&r);
+    b = tu_uniform(&r);
     s->x[i] += (isph_real)(0.2 * p.dx * a);
     s->y[i] += (isph_real)(0.2 * p.dx * b);
     s->rho[i] = (isph_real)(1000 + 10 * (a + 0.5));
@@ -358,8 +358,8 @@ static void test_porous_layer_rest(void **state) {
   const double H = 0.1, g = 9.81, rho = 1000, settle = 0.5;
   isph_params p;
   isph_sim *s;
-  double vmax = 0, pbed = 0, ybed = 1e9;
-  int i, nbed = 0, flagged = 0, inside = 0;
+  double vmax = 0, pbed;
+  int i, flagged = 0, inside = 0;
   (void)state;
   assert_int_equal(tu_load_case("cases/porous_layer_rest.case", NULL, 0, &p), 0);
   s = tu_sim_new(&p);
@@ -373,14 +373,7 @@ static void test_porous_layer_rest(void **state) {
         flagged += s->surface[i];
       }
   }
-  for (i = 0; i < s->n_fluid; i++)
-    if (s->y[i] < ybed) ybed = s->y[i];
-  for (i = 0; i < s->n_fluid; i++)
-    if (s->y[i] < ybed + 0.25 * p.dx) {
-      pbed += s->p[i];
-      nbed++;
-    }
-  pbed = pbed / nbed + rho * g * ybed;
+  pbed = tu_bed_pressure(s, rho, g);
   printf("  porous layer at rest: %ld steps, bed pressure %.2f Pa (rho g H %.2f)\n", s->step, pbed, rho * g * H);
   /* issue 5: max spurious speed below 1e-3 sqrt(g H) */
   CHECK_LE(vmax, 1e-3 * sqrt(g * H), "max speed after 0.5 s [m/s]");

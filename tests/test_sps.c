@@ -68,11 +68,6 @@ int main(void) {
       cmocka_unit_test(test_shear_eddy_viscosity),
       cmocka_unit_test(test_off_costs_nothing),
   };
-#if !ISPH_WITH_SPS || !ISPH_WITH_MULTIFLUID /* config.h: compiled out (the shear test carries a scalar) */
-  (void)tests;
-  puts("[  SKIPPED ] the SPS or two-fluid model is compiled out of this build (ISPH_WITH_SPS=0 or ISPH_WITH_MULTIFLUID=0)");
-  return 0;
-#else
-  return cmocka_run_group_tests(tests, NULL, NULL);
-#endif
+  /* config.h: a build without the model has nothing to test here */
+  return TU_RUN_GROUP_IF(ISPH_WITH_SPS && ISPH_WITH_MULTIFLUID, "the SPS or two-fluid model is compiled out of this build (ISPH_WITH_SPS=0 or ISPH_WITH_MULTIFLUID=0)", tests);
 }

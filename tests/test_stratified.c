@@ -74,11 +74,6 @@ int main(void) {
       cmocka_unit_test(test_stratified_rest),
       cmocka_unit_test(test_sharp_interface_moves),
   };
-#if !ISPH_WITH_MULTIFLUID /* config.h: the model is compiled out of this build */
-  (void)tests;
-  puts("[  SKIPPED ] the two-fluid model is compiled out of this build (ISPH_WITH_MULTIFLUID=0)");
-  return 0;
-#else
-  return cmocka_run_group_tests(tests, NULL, NULL);
-#endif
+  /* config.h: a build without the model has nothing to test here */
+  return TU_RUN_GROUP_IF(ISPH_WITH_MULTIFLUID, "the two-fluid model is compiled out of this build (ISPH_WITH_MULTIFLUID=0)", tests);
 }

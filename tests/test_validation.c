@@ -40,8 +40,8 @@ static void test_hydrostatic(void **state) {
   const double H = 0.1, g = 9.81, rho = 1000, settle = 0.5, t_end = 1.0;
   isph_params p;
   isph_sim *s;
-  double vmax = 0, m0, pbed = 0, ybed = 1e9;
-  int i, nbed = 0, clamps = 0;
+  double vmax = 0, m0, pbed;
+  int i, clamps = 0;
   (void)state;
   assert_int_equal(tu_load_case("cases/hydrostatic.case", NULL, 0, &p), 0);
   s = tu_sim_new(&p);
@@ -53,15 +53,8 @@ static void test_hydrostatic(void **state) {
     clamps += s->stats.wall_clamps;
     if (s->t >= settle && s->stats.max_speed > vmax) vmax = s->stats.max_speed;
   }
-  for (i = 0; i < s->n_fluid; i++)
-    if (s->y[i] < ybed) ybed = s->y[i];
-  for (i = 0; i < s->n_fluid; i++)
-    if (s->y[i] < ybed + 0.25 * p.dx) {
-      pbed += s->p[i];
-      nbed++;
-    }
   /* bed pressure: bottom row mean continued hydrostatically to y = 0 */
-  pbed = pbed / nbed + rho * g * ybed;
+  pbed = tu_bed_pressure(s, rho, g);
   printf("hydrostatic: %ld steps, bed pressure %.2f Pa, rho g H = %.2f Pa\n", s->step, pbed, rho * g * H);
   /* issue 3: bed pressure within 2 % of rho g H after settling */
   CHECK_LE(fabs(pbed - rho * g * H) / (rho * g * H), 0.02, "bed pressure error / (rho g H)");

@@ -133,3 +133,32 @@ int tu_run_until(isph_sim *s, double t) {
   }
   return 0;
 }
+
+/* ---- small shared pieces of the tests --------------------------------------- */
+
+double tu_uniform(unsigned long long *state) {
+  unsigned long long r = *state;
+  r ^= r << 13;
+  r ^= r >> 7;
+  r ^= r << 17;
+  *state = r;
+  return (double)(r >> 11) / 9007199254740992.0 - 0.5;
+}
+
+double tu_bed_pressure(const isph_sim *s, double rho, double g) {
+  double pbed = 0, ybed = 1e9;
+  int i, nbed = 0;
+  for (i = 0; i < s->n_fluid; i++)
+    if (s->y[i] < ybed) ybed = s->y[i];
+  for (i = 0; i < s->n_fluid; i++)
+    if (s->y[i] < ybed + 0.25 * s->prm.dx) {
+      pbed += s->p[i];
+      nbed++;
+    }
+  return pbed / nbed + rho * g * ybed;
+}
+
+int tu_skip_program(const char *why) {
+  printf("[  SKIPPED ] %s\n", why);
+  return 0;
+}

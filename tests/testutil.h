@@ -30,3 +30,17 @@ isph_sim *tu_sim_new(const isph_params *p);
 void tu_sim_free(isph_sim *s);
 /* Run until time t (or a failure: returns its status, error printed). */
 int tu_run_until(isph_sim *s, double t);
+
+/* ---- small shared pieces of the tests --------------------------------------- */
+
+/* The next draw of a xorshift64 generator (Marsaglia 2003, shifts 13, 7, 17)
+ * in [-1/2, 1/2), from the top 53 bits; *state must not start at 0. */
+double tu_uniform(unsigned long long *state);
+/* Bed pressure of a tank at rest: the mean pressure of the fluid particles
+ * within dx/4 of the lowest one, continued hydrostatically (rho g y) to y = 0. */
+double tu_bed_pressure(const isph_sim *s, double rho, double g);
+/* main's exit for a test program whose model the build compiled out
+ * (include/isph/config.h ISPH_WITH_*): prints why and passes. */
+int tu_skip_program(const char *why);
+/* Run the CMocka group when the model is built, else skip the program. */
+#define TU_RUN_GROUP_IF(built, why, tests) ((built) ? cmocka_run_group_tests(tests, NULL, NULL) : tu_skip_program(why))

@@ -127,16 +127,7 @@ static double taylor_green_error(const isph_sim *s) {
  * y = 0, against rho g H. */
 static double hydrostatic_error(const isph_sim *s) {
   const double H = 0.1, g = -(double)s->prm.gravity[1], rho = (double)s->prm.rho;
-  double pbed = 0, ybed = 1e9;
-  int i, nbed = 0;
-  for (i = 0; i < s->n_fluid; i++)
-    if (s->y[i] < ybed) ybed = s->y[i];
-  for (i = 0; i < s->n_fluid; i++)
-    if (s->y[i] < ybed + 0.25 * s->prm.dx) {
-      pbed += s->p[i];
-      nbed++;
-    }
-  pbed = pbed / nbed + rho * g * ybed;
+  double pbed = tu_bed_pressure(s, rho, g);
   return fabs(pbed - rho * g * H) / (rho * g * H);
 }
 
