@@ -67,6 +67,8 @@ static const isph_key keys[] = {
     REAL("shift.rest", shift_rest, 0, 0, 1, "-",
          "D0/h^2: shifting also at rest, D = A h |u| dt + D0 (Lind et al. 2012 use D0 = 0.5 h^2)"),
     REAL("shift.max", shift_max, 0.05, 0, 0.5, "dx", "largest shift per step, in spacings"),
+    BOOL("shift.correct_velocity", shift_correct_u, 1,
+         "Taylor-correct u after the shift (Xu et al. 2009); off, shifting leaves every velocity and the momentum alone"),
 
     RECTS("fluid", fluid, n_fluid, "m", "x0 y0 x1 y1: rectangle filled with fluid particles"),
     RECTS("wall", wall, n_wall, "m", "x0 y0 x1 y1: solid rectangle filled with wall particles"),

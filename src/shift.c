@@ -3,11 +3,22 @@
  * dr_i = -D grad C_i,  grad C_i = sum_j V_j [1 + R (W_ij / W(dx))^4] grad_i W_ij
  * (Lind, Xu, Stansby & Rogers 2012, R = 0.2, n = 4), D = A h |u_i| dt
  * (Skillen et al. 2013). On the free surface only the tangential part is kept
- * (Lind et al. 2012 sec. 3.3). |dr| is capped at shift.max * dx. Velocities
- * are Taylor-corrected, u_i += (grad u)_i . dr_i (Xu et al. 2009 eq. 34),
- * with grad u by the difference form and walls at rest, and so is the
- * concentration (grad C over fluid neighbours: walls carry no C), with the
- * solute it gains or loses given back (conserve_solute).
+ * (Lind et al. 2012 sec. 3.3). |dr| is capped at shift.max * dx. The
+ * concentration is Taylor-corrected, C_i += (grad C)_i . dr_i (grad C over
+ * fluid neighbours: walls carry no C), with the solute it gains or loses
+ * given back (conserve_solute); so, unless shift.correct_velocity = 0, are
+ * the velocities, u_i += (grad u)_i . dr_i (Xu et al. 2009 eq. 34), grad u
+ * by the difference form with walls at rest.
+ *
+ * The velocity's Taylor step is an interpolation: across a shear layer (the
+ * lock exchange's interface, where u jumps by sqrt(g' H) over a few
+ * particles) it carries momentum from one current to the other as a
+ * viscosity would, and it changes sum m u. Without it the lock exchange's
+ * front runs at Fr = 0.450 instead of 0.423 (free surface, H/20) and under
+ * the rigid lid at 0.449 instead of 0.439 (README "Two fluids"); the dam
+ * break's impact on the far wall needs it (without, a particle at the
+ * wall's foot blows up at t = 0.258 s), so it stays the default and the two
+ * lock-exchange cases switch it off.
  *
  * All displacements are computed from the unshifted state, then applied, so
  * the result does not depend on the particle order. The shifts are stored in
@@ -116,8 +127,8 @@ void isph_shift_apply(isph_sim *s, isph_real dt) {
     displacement(s, i, &a, dt, &sx, &sy);
     s->us[i] = sx;
     s->vs[i] = sy;
-    s->ax[i] = a.uxx * sx + a.uxy * sy;
-    s->ay[i] = a.uyx * sx + a.uyy * sy;
+    s->ax[i] = s->prm.shift_correct_u ? a.uxx * sx + a.uxy * sy : 0;
+    s->ay[i] = s->prm.shift_correct_u ? a.uyx * sx + a.uyy * sy : 0;
     if (s->c) { /* the new C, kept within the neighbours' range: across a sharp
                  * front the Taylor step would overshoot and make spurious densities */
       isph_real cn = s->c[i] + a.ccx * sx + a.ccy * sy;

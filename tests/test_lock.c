@@ -94,13 +94,14 @@ static void test_lid_froude(void **state) {
   (void)state;
   /* issue 4 asks Fr within [0.44, 0.50]: Benjamin's energy-conserving 1/2
    * above, the full-depth experiments of Shin, Dalziel & Linden (2004) below.
-   * This case gives Fr = 0.439 at H/20 (and 0.422 at H/40, 12800 particles,
-   * 6087 steps, 15 min: no trend toward 1/2 with resolution), just under
-   * that band: the lower bound asserted is what holds, 0.42. In float the PPE
-   * is solved to 100 eps = 1.2e-5 only (ppe.c) and the head is 4 % slower
-   * again (Fr = 0.420): 0.40 there. */
-  assert_true(r.fr >= (ISPH_REAL_FLOAT ? 0.40 : 0.42) && r.fr <= 0.50);
-  /* 0.903 at the end of the fit (t = 7.15 s; float 0.906) */
+   * This case gives Fr = 0.449 at H/20 (float 0.446); 0.437 and 0.437 at
+   * time.pressure_factor 0.2 and 0.3; 0.443 at H/40 (dx = 0.0025, 5999
+   * steps). With the velocity Taylor-corrected
+   * after each shift (shift.correct_velocity = 1, src/shift.c) the front ran
+   * at 0.439 (0.430 at 0.2, 0.422 at H/40): that interpolation carries
+   * momentum across the shear layer between the two currents. */
+  assert_true(r.fr >= 0.44 && r.fr <= 0.50);
+  /* 0.870 at the end of the fit (t = 6.96 s; float 0.868) */
   assert_energy_budget(&r);
 }
 
@@ -110,17 +111,15 @@ static void test_free_surface_froude(void **state) {
   lock_result r = run_lock("cases/lock_exchange.case");
   (void)state;
   /* issue 4 asks [0.44, 0.50] (Benjamin 1968; Shin, Dalziel & Linden 2004).
-   * This gives 0.423 in double at the case's settings (largest speed 0.121
-   * m/s; the current moves at 0.042 m/s), 0.424, 0.434, 0.423, 0.445, 0.431
-   * at time.pressure_factor 0.2, 0.225, 0.25, 0.275, 0.3 (mean 0.431,
-   * standard deviation 0.009), 0.414 in float, 0.423 at H/40 (dx = 0.0025,
-   * 12800 particles, 8737 steps): the rigid lid's front (above).
-   * Before the surface normal was made continuous (pairs.c) the surface made
-   * energy (budget 1.12), and the front was 0.452 here but 0.406-0.466 over
-   * those five steps. The scheme's front lies near 0.43, under the band;
-   * what holds is asserted, [0.40, 0.50]. */
-  assert_true(r.fr >= 0.40 && r.fr <= 0.50);
-  /* 0.918 at the end of the fit (t = 7.13 s; float 0.919) */
+   * This gives 0.450 in double at the case's settings (largest speed 0.167
+   * m/s; the current moves at 0.0445 m/s), 0.438, 0.449, 0.450, 0.440, 0.445
+   * at time.pressure_factor 0.2, 0.225, 0.25, 0.275, 0.3, 0.449 in float,
+   * 0.440 at H/40 (dx = 0.0025, 12800 particles, 8447 steps). With the velocity
+   * Taylor-corrected after each shift the front ran at 0.423 (0.423-0.445 over
+   * those steps, 0.423 at H/40); without the correction of C either (which
+   * issue 4 asks for) 0.449-0.456. */
+  assert_true(r.fr >= 0.44 && r.fr <= 0.50);
+  /* 0.904 at the end of the fit (t = 6.90 s; float 0.913) */
   assert_energy_budget(&r);
 }
 

@@ -116,6 +116,45 @@ static void test_conservative_operators(void **state) {
   tu_sim_free(s);
 }
 
+/* Shifting with shift.correct_velocity = 0 moves the particles and leaves
+ * every velocity, and so sum m u, as it was (src/shift.c); the Taylor
+ * correction, on, changes sum m u: the reason the lock exchanges leave it off. */
+static void test_shift_momentum(void **state) {
+  isph_sim *s = jittered(0.2, 0);
+  isph_real *u0 = tu_alloc(sizeof *u0 * (size_t)s->n_fluid), *x0 = tu_alloc(sizeof *x0 * (size_t)s->n_fluid);
+  unsigned long long r = 2463534242ULL;
+  double moved = 0, drift[2] = {0, 0}, scale[2] = {0, 0};
+  int i, on;
+  (void)state;
+  for (on = 0; on < 2; on++) {
+    double p0 = 0;
+    for (i = 0; i < s->n_fluid; i++) { /* a random flow of 0.1 m/s */
+      s->u[i] = (isph_real)(0.1 * tu_uniform(&r));
+      s->v[i] = (isph_real)(0.1 * tu_uniform(&r));
+      u0[i] = s->u[i];
+      x0[i] = s->x[i];
+      p0 += (double)s->m[i] * s->u[i];
+      scale[on] += fabs((double)s->m[i] * s->u[i]);
+    }
+    s->prm.shift_correct_u = on;
+    isph_shift_apply(s, ISPH_R(1e-3));
+    for (i = 0; i < s->n_fluid; i++) {
+      if (!on) assert_true(s->u[i] == u0[i]); /* bit for bit */
+      drift[on] += (double)s->m[i] * s->u[i];
+      moved += fabs((double)(s->x[i] - x0[i]));
+    }
+    drift[on] = fabs(drift[on] - p0);
+  }
+  printf("  shifting: |d sum m u| / sum m |u| = %.1e without the velocity correction, %.1e with it\n",
+         drift[0] / scale[0], drift[1] / scale[1]);
+  assert_true(moved > 0);       /* the particles were shifted */
+  assert_true(drift[0] == 0);   /* no correction: the momentum is untouched */
+  assert_true(drift[1] > 1e-6 * scale[1]); /* the correction is not conservative (6e-6 measured) */
+  tu_free(u0);
+  tu_free(x0);
+  tu_sim_free(s);
+}
+
 /* A linear pressure P = 100 x at uniform density, away from the periodic seam of x. */
 static double linear_error(int kind, double jitter) {
   isph_sim *s = jittered(jitter, 0);
@@ -156,6 +195,7 @@ int main(void) {
       cmocka_unit_test(test_diffusion_erf),
       cmocka_unit_test(test_conservative_operators),
       cmocka_unit_test(test_linear_pressure),
+      cmocka_unit_test(test_shift_momentum),
   };
   /* config.h: a build without the model has nothing to test here */
   return TU_RUN_GROUP_IF(ISPH_WITH_MULTIFLUID, "the two-fluid model is compiled out of this build (ISPH_WITH_MULTIFLUID=0)", tests);

@@ -65,6 +65,7 @@ typedef struct isph_params {
   isph_real shift_coef;   /* A [-] */
   isph_real shift_max;    /* cap of |dr| per step, in units of dx */
   isph_real shift_rest;   /* D0 / h^2: a velocity-independent part of D (Lind et al. 2012 use 0.5) */
+  int shift_correct_u;    /* Taylor-correct the velocity after the shift (Xu et al. 2009 eq. 34) */
   /* geometry */
   isph_real fluid[ISPH_MAX_RECTS][4]; /* x0 y0 x1 y1 [m] filled with fluid */
   int n_fluid;
