@@ -56,12 +56,14 @@ static shift_sums sums(const isph_sim *s, int i, isph_real w_dx) {
     t = vj * f * (1 + TENSILE_R * ratio * ratio);
     a.cx += t * dx;
     a.cy += t * dy;
-    du = (j < s->n_fluid ? s->u[j] : 0) - s->u[i];
-    dv = (j < s->n_fluid ? s->v[j] : 0) - s->v[i];
-    a.uxx += vj * du * f * dx;
-    a.uxy += vj * du * f * dy;
-    a.uyx += vj * dv * f * dx;
-    a.uyy += vj * dv * f * dy;
+    if (s->prm.shift_correct_u) { /* grad u, for the velocity's Taylor step only */
+      du = (j < s->n_fluid ? s->u[j] : 0) - s->u[i];
+      dv = (j < s->n_fluid ? s->v[j] : 0) - s->v[i];
+      a.uxx += vj * du * f * dx;
+      a.uxy += vj * du * f * dy;
+      a.uyx += vj * dv * f * dx;
+      a.uyy += vj * dv * f * dy;
+    }
     if (s->c && j < s->n_fluid) {
       a.ccx += vj * (s->c[j] - s->c[i]) * f * dx;
       a.ccy += vj * (s->c[j] - s->c[i]) * f * dy;
@@ -127,8 +129,10 @@ void isph_shift_apply(isph_sim *s, isph_real dt) {
     displacement(s, i, &a, dt, &sx, &sy);
     s->us[i] = sx;
     s->vs[i] = sy;
-    s->ax[i] = s->prm.shift_correct_u ? a.uxx * sx + a.uxy * sy : 0;
-    s->ay[i] = s->prm.shift_correct_u ? a.uyx * sx + a.uyy * sy : 0;
+    if (s->prm.shift_correct_u) {
+      s->ax[i] = a.uxx * sx + a.uxy * sy;
+      s->ay[i] = a.uyx * sx + a.uyy * sy;
+    }
     if (s->c) { /* the new C, kept within the neighbours' range: across a sharp
                  * front the Taylor step would overshoot and make spurious densities */
       isph_real cn = s->c[i] + a.ccx * sx + a.ccy * sy;
@@ -139,8 +143,10 @@ void isph_shift_apply(isph_sim *s, isph_real dt) {
   for (i = 0; i < nf; i++) {
     s->x[i] += s->us[i];
     s->y[i] += s->vs[i];
-    s->u[i] += s->ax[i];
-    s->v[i] += s->ay[i];
+    if (s->prm.shift_correct_u) {
+      s->u[i] += s->ax[i];
+      s->v[i] += s->ay[i];
+    }
     if (s->c) { /* C Taylor-corrected too: shifting must not diffuse the density field */
       s->c[i] = s->rhs[i];
       s->rho[i] = s->prm.rho + (s->prm.scalar_rho - s->prm.rho) * s->c[i];

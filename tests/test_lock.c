@@ -94,12 +94,12 @@ static void test_lid_froude(void **state) {
   (void)state;
   /* issue 4 asks Fr within [0.44, 0.50]: Benjamin's energy-conserving 1/2
    * above, the full-depth experiments of Shin, Dalziel & Linden (2004) below.
-   * This case gives Fr = 0.449 at H/20 (float 0.446); 0.437 and 0.437 at
+   * This case gives Fr = 0.449 at H/20 (float 0.446); 0.437 at both
    * time.pressure_factor 0.2 and 0.3; 0.443 at H/40 (dx = 0.0025, 5999
-   * steps). With the velocity Taylor-corrected
-   * after each shift (shift.correct_velocity = 1, src/shift.c) the front ran
-   * at 0.439 (0.430 at 0.2, 0.422 at H/40): that interpolation carries
-   * momentum across the shear layer between the two currents. */
+   * steps). With the velocity Taylor-corrected after each shift
+   * (shift.correct_velocity = 1, src/shift.c) the front ran at 0.439 (0.430
+   * at 0.2, 0.422 at H/40): that interpolation carries momentum across the
+   * shear layer between the two currents. */
   assert_true(r.fr >= 0.44 && r.fr <= 0.50);
   /* 0.870 at the end of the fit (t = 6.96 s; float 0.868) */
   assert_energy_budget(&r);
