@@ -4,8 +4,8 @@
 #                         cases/lock_exchange.case and cases/momentum_tank.case (tests/tools/compare.c);
 #                         writes $(COMPARE_OUT)/compare.csv, compare.md (the same table in Markdown)
 #                         and series_<case>_<operator>.csv, one row per step. About 6 minutes.
-#   make compare-readme   make compare, then put compare.md into README.md between the
-#                         <!-- compare:begin --> and <!-- compare:end --> lines
+#   make compare-notes    make compare, then put compare.md into tests/measured/operators.md between
+#                         the <!-- compare:begin --> and <!-- compare:end --> lines
 #
 # The variables (seconds of simulated time unless said):
 #   COMPARE_STRAT_END=4     stratified tank: run length
@@ -30,7 +30,7 @@ COMPARE_SETS ?=
 COMPARE = $(BUILD)/tests/compare
 COMPARE_OBJ = $(BUILD)/tests/compare.o $(BUILD)/tests/compare_metrics.o
 
-.PHONY: compare compare-readme
+.PHONY: compare compare-notes
 
 $(COMPARE): $(COMPARE_OBJ) $(BUILD)/tests/testutil.o $(LIB) $(PORT_OBJ)
 	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ $^ $(LDLIBS)
@@ -43,10 +43,14 @@ compare: $(COMPARE)
 	  --mom-end $(COMPARE_MOM_END) --budget $(COMPARE_BUDGET) $(foreach s,$(COMPARE_SETS),--set $(s))
 	@cat $(COMPARE_OUT)/compare.md
 
-compare-readme: compare
+COMPARE_NOTE = tests/measured/operators.md
+
+compare-notes: compare
+	@grep -q '^<!-- compare:begin -->' $(COMPARE_NOTE) && grep -q '^<!-- compare:end -->' $(COMPARE_NOTE) || \
+	  { echo "make compare-notes: $(COMPARE_NOTE) lacks the compare:begin/end markers"; exit 1; }
 	@awk -v table=$(COMPARE_OUT)/compare.md ' \
 	  /^<!-- compare:end -->/ { skip = 0 } \
 	  !skip { print } \
 	  /^<!-- compare:begin -->/ { while ((getline line < table) > 0) print line; skip = 1 }' \
-	  README.md > README.md.tmp && mv README.md.tmp README.md
-	@echo "make compare-readme: README.md table replaced by $(COMPARE_OUT)/compare.md"
+	  $(COMPARE_NOTE) > $(COMPARE_NOTE).tmp && mv $(COMPARE_NOTE).tmp $(COMPARE_NOTE)
+	@echo "make compare-notes: the table of $(COMPARE_NOTE) replaced by $(COMPARE_OUT)/compare.md"

@@ -5,12 +5,15 @@
 #                              TRADEOFF_DIR/tradeoff.csv, tradeoff.svg and recommended.md and prints
 #                              the convergence slopes and the recommended-settings table (about 12 min
 #                              on the 2-core development machine; TRADEOFF_ARGS=--quick for a check)
+#   make tradeoff-notes        make tradeoff, then copy tradeoff.csv and tradeoff.svg into tests/measured/
+#                              and put recommended.md into tests/measured/tradeoff.md between the
+#                              <!-- tradeoff:begin --> and <!-- tradeoff:end --> lines
 TRADEOFF_DIR ?= out/tradeoff
 TRADEOFF_ARGS ?=
 TRADEOFF_BIN = $(BUILD)/tests/tradeoff
 TRADEOFF_OBJ = $(BUILD)/tests/tradeoff.o $(BUILD)/tests/tradeoff_cases.o $(BUILD)/tests/svgplot.o
 
-.PHONY: tradeoff
+.PHONY: tradeoff tradeoff-notes
 
 $(TRADEOFF_BIN): $(TRADEOFF_OBJ) $(BUILD)/tests/testutil.o $(LIB) $(PORT_OBJ)
 	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ $^ $(LDLIBS)
@@ -25,6 +28,19 @@ ifneq ($(filter-out 1,$(JOBS))$(SSHLOGINFILE),)
 else
 	$(TRADEOFF_BIN) -o $(TRADEOFF_DIR) $(TRADEOFF_ARGS)
 endif
+
+TRADEOFF_NOTE = tests/measured/tradeoff.md
+
+tradeoff-notes: tradeoff
+	@grep -q '^<!-- tradeoff:begin -->' $(TRADEOFF_NOTE) && grep -q '^<!-- tradeoff:end -->' $(TRADEOFF_NOTE) || \
+	  { echo "make tradeoff-notes: $(TRADEOFF_NOTE) lacks the tradeoff:begin/end markers"; exit 1; }
+	@awk -v table=$(TRADEOFF_DIR)/recommended.md ' \
+	  /^<!-- tradeoff:end -->/ { skip = 0 } \
+	  !skip { print } \
+	  /^<!-- tradeoff:begin -->/ { while ((getline line < table) > 0) if (line != "") print line; skip = 1 }' \
+	  $(TRADEOFF_NOTE) > $(TRADEOFF_NOTE).tmp && mv $(TRADEOFF_NOTE).tmp $(TRADEOFF_NOTE)
+	cp $(TRADEOFF_DIR)/tradeoff.csv $(TRADEOFF_DIR)/tradeoff.svg tests/measured/
+	@echo "make tradeoff-notes: $(TRADEOFF_NOTE), tests/measured/tradeoff.csv and tradeoff.svg from $(TRADEOFF_DIR)"
 
 # ---- pay only for what the scene uses ----------------------------------------
 #   make bench-models          the single-fluid dam break (300 steps) in this build and in one with the
