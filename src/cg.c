@@ -14,8 +14,8 @@
  * for 0 < w < 2, applied as a forward sweep (D + wL) y = r, then a backward
  * sweep (D + wU) z = D y, then the scale w (2 - w). An iteration then makes
  * three passes over the matrix (the product and two sweeps) against Jacobi's
- * one, and on the PPE takes 4-5 times fewer iterations (README "CG
- * preconditioner"); w = 1 is symmetric Gauss-Seidel.
+ * one, and on the PPE takes 4-5 times fewer iterations (tests/measured/
+ * speed.md); w = 1 is symmetric Gauss-Seidel.
  * Rows are swept in index order, columns past n (walls) are left out. */
 #include "cg.h"
 

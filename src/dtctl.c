@@ -1,4 +1,4 @@
-/* Time-step control (PHYSICS §9): the smallest of
+/* Time-step control: the smallest of
  *   cfl h / max|u|            (Courant; ISPH has no sound speed; in a porous
  *                              zone |u| is the seepage speed |u_d| / eta)
  *   visc_factor h^2 / nu      (Morris, Fox & Zhu 1997; nu + nu_t with SPS,
@@ -17,7 +17,11 @@
  * sqrt(P/rho) (sqrt(g H) at rest under a depth H), and a still tank grows a
  * row-wise oscillation from round-off when dt sqrt(P/rho) / h exceeds about
  * 0.3 (cases/hydrostatic.case: stable at 0.28, growing at 0.56 and above, with
- * either position update). */
+ * either position update).
+ * The step the flow alone would allow, dt_flow (the limits above but the
+ * viscous and diffusive ones, and at least dt), is the time scale of the
+ * PPE's volume source (ppe.c), which then stays bounded when a high
+ * viscosity makes dt small. */
 #include "physics.h"
 
 #define TAPER_STEPS 32

@@ -1,5 +1,5 @@
-/* SPH smoothing kernels in 2D (PHYSICS §9, forms and normalisations after
- * PySPH pysph/base/kernels.py). With q = r/h and W(r) = sigma w(q):
+/* SPH smoothing kernels in 2D (forms and normalisations after PySPH
+ * pysph/base/kernels.py). With q = r/h and W(r) = sigma w(q):
  *
  *   Wendland C2 (Wendland 1995):      w = (1 - q/2)^4 (2q + 1),           q < 2
  *   cubic spline (Monaghan 1992):     w = 1 - 3/2 q^2 + 3/4 q^3,          q < 1
@@ -13,7 +13,8 @@
  * q >= 1 and divide by q safely. Only + - * / are used (no pow). */
 #include "kernel.h"
 
-/* 2D normalisations times h^2 (PHYSICS §9). */
+/* 2D normalisations sigma times h^2: Wendland C2 7 / (4 pi), cubic spline
+ * 10 / (7 pi), quintic spline 7 / (478 pi). */
 #define NORM_WENDLAND (ISPH_R(7.0) / (ISPH_R(4.0) * ISPH_PI))
 #define NORM_CUBIC (ISPH_R(10.0) / (ISPH_R(7.0) * ISPH_PI))
 #define NORM_QUINTIC (ISPH_R(7.0) / (ISPH_R(478.0) * ISPH_PI))

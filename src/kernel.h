@@ -1,6 +1,6 @@
 /* SPH smoothing kernels in 2D: W(r,h), dW/dr, and the gradient factor
  * F(r) = (1/r) dW/dr, so that grad_i W_ij = F(r_ij) * (r_i - r_j).
- * Forms and 2D normalisations after PySPH pysph/base/kernels.py (PHYSICS §9). */
+ * Forms and 2D normalisations after PySPH pysph/base/kernels.py (kernel.c). */
 #ifndef ISPH_KERNEL_H
 #define ISPH_KERNEL_H
 

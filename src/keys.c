@@ -123,7 +123,7 @@ static const isph_key keys[] = {
     BOOL("periodic_x", periodic[0], 0, "the x axis wraps around"),
     BOOL("periodic_y", periodic[1], 0, "the y axis wraps around"),
     REAL("dx", dx, 0.01, 1e-7, 100, "m", "initial particle spacing"),
-    ENUM("kernel", kernel, ISPH_KERNEL_WENDLAND_C2, CHOICES3(KERNEL_NAMES), "smoothing kernel (PHYSICS §9)"),
+    ENUM("kernel", kernel, ISPH_KERNEL_WENDLAND_C2, CHOICES3(KERNEL_NAMES), "smoothing kernel (src/kernel.c)"),
     REAL("h_over_dx", h_over_dx, 1.3, 0.8, 3.0, "-", "smoothing length over spacing"),
 
     REAL("fluid.rho", rho, 1000, 1e-3, 1e5, "kg/m^3", "fluid density"),
@@ -150,16 +150,19 @@ static const isph_key keys[] = {
          "CG preconditioner: the diagonal, or symmetric successive over-relaxation (src/cg.c)"),
     REAL("solver.ssor_omega", ssor_omega, 1.7, 0.1, 1.99, "-", "relaxation factor of the SSOR preconditioner"),
     ENUM("solver.free_surface", free_surface, ISPH_FS_IMPLICIT, CHOICES3(FS_NAMES),
-         "free-surface pressure treatment (PHYSICS §5)"),
+         "free-surface pressure treatment: virtual particles complete a truncated support (implicit), or "
+         "P = 0 where div r < fs_threshold (explicit)"),
     REAL("solver.fs_threshold", fs_threshold, 1.5, 0.1, 2.0, "-",
          "position divergence below which a particle is on the free surface"),
     REAL("solver.fs_implicit_limit", fs_implicit_limit, 1.8, 0.1, 2.5, "-",
          "implicit completion is applied where the position divergence is below this"),
     ENUM("solver.pressure_gradient", pressure_gradient, ISPH_PGRAD_DIFFERENCE_KGC, CHOICES6(PGRAD_NAMES),
-         "pressure-gradient operator (PHYSICS §4: G2, G1, G2 + kernel-gradient correction, G3, G5, G6)"),
+         "pressure-gradient operator of the compact projection (src/pgrad.c: G2, G1, G2 + kernel-gradient "
+         "correction, G3, G5, G6)"),
 
     REAL("solver.volume_relaxation", volume_relaxation, 0.05, 0, 1, "-",
-         "gamma of the volume-conservation source gamma (phi - phi0) / (phi0 dt^2) (0: pure divergence-free)"),
+         "gamma of the volume-conservation source gamma (phi - phi0) / (phi0 dt tau), tau the flow's own time "
+         "step (0: pure divergence-free)"),
     INT("solver.min_fluid_neighbours", min_fluid_neighbours, 4, 0, 64, "-",
         "a fluid particle with fewer fluid neighbours in its support is a drop: its pressure is 0"),
     ENUM("solver.projection", projection, ISPH_PROJ_COMPACT, CHOICES2(PROJ_NAMES),

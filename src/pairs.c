@@ -1,4 +1,10 @@
-/* Pair cache and geometry of one step (PHYSICS §1, §5.1, §6.1).
+/* Pair cache and geometry of one step (README "One time step", stage 4):
+ * grad_i W_ij, F_ij = r_ij . grad_i W_ij / (r_ij^2 + 0.01 h^2), the kernel sum
+ * phi_i = sum_j V_j W_ij, the position divergence div r_i =
+ * -sum_j V_j r_ij . grad_i W_ij (d = 2 inside; a free-surface particle where
+ * it is below solver.fs_threshold, 1.5 in 2D as Lee et al. 2008 and Lind et
+ * al. 2012), the kernel-gradient correction L_i = [sum_j V_j grad_i W_ij (x)
+ * (r_j - r_i)]^-1 (Bonet & Lok 1999), and the wall sums below.
  *
  * Wall neighbours w of a fluid particle i carry the ghost pressure
  *   P_w = P_i + rho_i q_i . (r_w - r_i),
@@ -129,7 +135,7 @@ void isph_pairs_wall_gradient(const isph_sim *s, int i, isph_real dt, isph_real 
   *qy = un * sy + ty - tn * sy;
 }
 
-/* Implicit free surface (PHYSICS §5.2 variant 1; ppe.c, pgrad.c): the
+/* Implicit free surface (tests/measured/free_surface.md; ppe.c, pgrad.c): the
  * missing part of a truncated support is filled with virtual particles v
  * that carry the linear pressure vanishing on the surface,
  *   P_v = P_i (1 - (r_v - r_i).n_i / delta_i),
@@ -143,7 +149,7 @@ void isph_pairs_wall_gradient(const isph_sim *s, int i, isph_real dt, isph_real 
  * (fluid and walls), B_full = (div r_full / 2) I = I / lap_scale, a_ij per
  * unit mobility (-2 V_j F_ij; the virtual ones take 1 / rho_i). A still tank
  * is then exactly hydrostatic with P = 0 dx/2 above its top row. Two simpler
- * completions were measured (README "Free surface"): virtual particles at
+ * completions were measured (tests/measured/free_surface.md): virtual particles at
  * P = 0 put the surface a spacing too high (the still tank drifted at 0.020
  * m/s), mirror images at -P_i are right only one spacing out (1.3e-3 m/s);
  * this one holds it at 1.0e-4 m/s.

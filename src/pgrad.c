@@ -1,5 +1,6 @@
-/* Pressure-gradient operators and the corrector of the projection
- * (PHYSICS §2.1(a), §4):
+/* Pressure-gradient operators and the corrector of the compact projection
+ * (Cummins & Rudman 1999; the operators G1-G6 as the paper names them; the
+ * exact projection's gradient is projection.c's):
  *
  *   G2 difference:  (grad P)_i = sum_j V_j (P_j - P_i) grad_i W_ij
  *                   exact for linear P on a full support, not conservative;
@@ -75,7 +76,7 @@ static int has_l(const isph_sim *s, int i) {
  * (div r / 2) I, so L_i over it is a scalar and the completed difference
  * form below is that KGC gradient. Taking L_i over the real neighbours
  * instead extrapolates the pressure into the air in place of the PPE's
- * completion: the still tank blew up at 0.26 s (README "Free surface"). */
+ * completion: the still tank blew up at 0.26 s (tests/measured/free_surface.md). */
 static int has_kgc(const isph_sim *s, int i) {
   /* porous scenes keep L_i there: their reduced-gradient sum has no completion term yet */
   return s->prm.pressure_gradient == ISPH_PGRAD_DIFFERENCE_KGC && has_l(s, i) &&
@@ -198,7 +199,8 @@ static grad symmetric(const isph_sim *s, int i, isph_real dt, grad *fluid) {
  *   G3 sum form (Grenier et al. 2009; Chen et al. 2015): S = m_i m_j (P_i + P_j)/(rho_i rho_j)
  *   G5 density-weighted (Hu & Adams 2009): S = (V_i^2 + V_j^2) Pt_ij,
  *      Pt_ij = (rho_j P_i + rho_i P_j)/(rho_i + rho_j)
- *   G6 the paper's modified density-weighted operator (PHYSICS §4):
+ *   G6 the paper's modified density-weighted operator, reconstructed with
+ *      porosity (the paper's formula is not in the part of it available):
  *      S = eta_i eta_j (V_i^2 + V_j^2) Pt_ij with V = m/(eta rho); eta = 1
  *      until porous zones exist, where it equals G5.
  * Walls (ghost density rho_i, volume taken as V_i) add 2 P_i S_i / rho_i + G_i q_i
@@ -323,7 +325,7 @@ void isph_pgrad_correct_and_move(isph_sim *s, isph_real dt) {
     s->ax[i] = (un - s->u[i]) / dt; /* total acceleration, for the next dt */
     s->ay[i] = (vn - s->v[i]) / dt;
     s->stats.ledger.projection += isph_ledger_ke(s->m[i], s->us[i], s->vs[i], un, vn);
-    if (ISPH_SIM_POROUS(s)) { /* with the seepage velocity u_d / eta (PHYSICS §2.2 step 10, eta^n) */
+    if (ISPH_SIM_POROUS(s)) { /* with the seepage velocity u_d / eta (seed eq. 1b: u is the Darcy velocity; eta^n) */
       s->x[i] += dt * un / s->eta[i];
       s->y[i] += dt * vn / s->eta[i];
     } else {

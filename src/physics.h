@@ -1,5 +1,7 @@
-/* The physics modules of one projection step (PHYSICS §2), one file each.
- * They act on the particles of a simulation; step.c calls them in order. */
+/* The physics modules of one projection step, one file each, each stating
+ * its equation and its source in its header comment (README "One time step"
+ * and "Method"). They act on the particles of a simulation; step.c calls
+ * them in order. */
 #ifndef ISPH_PHYSICS_H
 #define ISPH_PHYSICS_H
 
@@ -19,8 +21,7 @@ void isph_pairs_wall_gradient(const isph_sim *s, int i, isph_real dt, isph_real 
 int isph_pairs_completes(const isph_sim *s, int i);
 
 /* src/walls.c: wall velocities for the no-slip viscous term (Adami, Hu &
- * Adams 2012: u_w = 2 u_wall - sum_f u_f W_wf / sum_f W_wf, wall at rest) and
- * wall pressures for output (hydrostatic extrapolation). */
+ * Adams 2012: u_w = 2 u_wall - sum_f u_f W_wf / sum_f W_wf, wall at rest). */
 void isph_walls_extrapolate(isph_sim *s);
 /* src/walls.c: wall pressures for output, from the step's own solve (after the PPE). */
 void isph_walls_pressure(isph_sim *s);
@@ -46,7 +47,8 @@ void isph_predict(isph_sim *s, isph_real dt);
 void isph_sps_apply(isph_sim *s, isph_real dt);
 
 /* src/ppe.c: assemble the pressure Poisson equation in the neighbour pattern
- * (symmetric after row scaling by V_i, PHYSICS §3.3) and solve it by CG. */
+ * (symmetric once each row is scaled by V_i: V_i a_ij = -2 V_i V_j kbar_ij F_ij)
+ * and solve it by CG. */
 isph_status isph_ppe_solve(isph_sim *s, isph_real dt, isph_error *err);
 /* src/ppe.c: the row a failed solve is about: a non-finite value it was
  * handed (the first fluid particle with one, then the first non-finite
@@ -61,7 +63,7 @@ isph_status isph_projection_solve(isph_sim *s, isph_real dt, isph_error *err);
 void isph_projection_accel(isph_sim *s);
 
 /* src/pgrad.c: u^{n+1} = u* - dt grad(P)/rho with the chosen operator,
- * then x^{n+1} = x^n + dt (u^n + u^{n+1}) / 2. */
+ * then x^{n+1} = x^n + dt u^{n+1} (u^{n+1} / eta in a porous zone). */
 void isph_pgrad_correct_and_move(isph_sim *s, isph_real dt);
 /* src/pgrad.c: the pressure acceleration -(grad P)_i / rho_i of every fluid
  * particle by the chosen operator, into ax, ay (for tests and diagnostics). */

@@ -1,4 +1,6 @@
-/* The porosity field of the porous zones (seed eq. 1b; PHYSICS §7): a
+/* The porosity field of the porous zones (seed eq. 1b; the field itself is
+ * porosity.c's: eta = 1 - max_k f_k (1 - eta_k), f_k a product of cubic
+ * smoothsteps over porous.width h across the zone's edges): a
  * function of the case's parameters and of position only, so the scene's
  * set-up (sim.c: the masses of the particles in a zone) and the porous
  * model (porous.c) both use it without depending on each other. */

@@ -1,4 +1,4 @@
-/* Porous media (seed eqs. 1a, 1b, 3; PHYSICS §7): Darcy-Forchheimer drag
+/* Porous media (seed eqs. 1a, 1b, 3; README "Method"): Darcy-Forchheimer drag
  * and the particles' porosity. See src/porous.h. */
 #include "porous.h"
 

@@ -1,6 +1,6 @@
 /* Porous media: the Darcy-Forchheimer resistance of the seed's eq. (3)
- * (PHYSICS §7) and the porosity of the particles, from the zones' field
- * (porosity.h).
+ * (README "Method"; tests/measured/porous.md) and the porosity of the
+ * particles, from the zones' field (porosity.h).
  *
  * A scene is porous when it has porous.N zones; only then are the porosity
  * eta_i and the drag factors carved (sim.c). Particles carry the Darcy
@@ -12,7 +12,8 @@
 #include "simdata.h"
 
 /* Linear and quadratic drag coefficients of the Darcy velocity at porosity
- * eta in zone k (seed eq. 3 in Darcy form, PHYSICS §7.1):
+ * eta in zone k (seed eq. 3, written for the Darcy velocity: with the seepage
+ * velocity u = u_d / eta, nu eta^2 u / K = (nu eta / K) u_d):
  *   R/rho = -(lin + quad |u_d|) u_d,  lin = nu eta / K,  quad = F_ch eta / sqrt(K),
  *   K = eta^n d50^2 / (alpha (1 - eta)^2) (n = 2 seed, 3 Kozeny-Carman),
  *   F_ch = 1.75 / sqrt(150 eta^3).
@@ -26,7 +27,8 @@ isph_real isph_porous_permeability(const isph_params *p, int zone, isph_real eta
  * isph_porosity_fill). Nothing when the scene has no porous zone. */
 void isph_porous_update(isph_sim *s);
 
-/* Semi-implicit resistance (PHYSICS §7.4, folded into the projection):
+/* Semi-implicit resistance (u /= 1 + dt c, as Basilisk's darcy.h, folded
+ * into the projection):
  * d_i = 1 / (1 + dt c_i), c_i = lin_i + quad_i |u_d,i^n|, and u* *= d_i.
  * The PPE mobility and the pressure correction carry the same factor
  * (ppe.c, pgrad.c), so u^{n+1} = d_i (u* - dt (eta/rho) grad P): the whole
@@ -35,8 +37,8 @@ void isph_porous_update(isph_sim *s);
 void isph_porous_drag(isph_sim *s, isph_real dt);
 
 /* PPE pair coefficient kbar_ij = 2 k_i k_j / (k_i + k_j), the harmonic mean
- * of the mobilities k = eta d / rho (PHYSICS §3.1: it keeps the normal flux
- * continuous across the diffuse interface); a wall j takes k_i. */
+ * of the mobilities k = eta d / rho (Cleary & Monaghan 1999's mean: it keeps
+ * the normal flux continuous across the diffuse interface); a wall j takes k_i. */
 isph_real isph_porous_pair_mobility(const isph_sim *s, int i, int j);
 
 /* Fraction of pure fluid at particle i, 1 - f_k = (eta_i - eta_k)/(1 - eta_k):

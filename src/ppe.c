@@ -1,4 +1,6 @@
-/* The pressure Poisson equation of the projection (PHYSICS §2.2 step 8, §3):
+/* The pressure Poisson equation of the compact projection (solver.projection
+ * = compact, the default; Cummins & Rudman 1999: the divergence of
+ * u^{n+1} = u* - dt grad P / rho set to zero):
  *
  *   div((1/rho) grad P) = div(u*) / dt
  *
@@ -7,7 +9,8 @@
  *   kbar_ij = 2 / (rho_i + rho_j) (harmonic mean of 1/rho),
  * and the velocity divergence in difference form
  *   div(u*)_i = sum_j V_j (u*_j - u*_i) . grad_i W_ij.
- * Each row is scaled by V_i, which makes the matrix symmetric (PHYSICS §3.3).
+ * Each row is scaled by V_i, which makes the matrix symmetric (V_i a_ij =
+ * -2 V_i V_j kbar_ij F_ij, F_ij symmetric in i and j).
  * Wall neighbours carry P_w = P_i + rho_i q_i.(r_w - r_i) (pairs.c): their
  * P_i parts cancel and the rest, q_i . H_i, is known, so walls
  * add no unknowns and no matrix entries (a Neumann condition). Because the
@@ -20,7 +23,7 @@
  *  - implicit: every fluid particle keeps its row; where the support is
  *    truncated (div r < solver.fs_implicit_limit) the missing neighbours are
  *    virtual particles carrying the linear pressure that vanishes on the
- *    surface (PHYSICS §5.2 variant 1; pairs.c: virtual_sums), which adds
+ *    surface (pairs.c: virtual_sums; tests/measured/free_surface.md), which adds
  *    M_i / delta_i >= 0 to the diagonal;
  *  - none: a closed box; the right-hand side is projected on zero mean, the
  *    pressure of particle 0 is held at 0 (its row and column eliminated, as a
@@ -29,7 +32,15 @@
  *    float drifts along it until p.Ap turns negative (a periodic box broke
  *    down at step 24 in float).
  * In every case the matrix is symmetric positive (semi-)definite and CG
- * applies. */
+ * applies.
+ *
+ * Rows with a full support (div r >= solver.fs_implicit_limit) add the volume
+ * source gamma (phi_i - phi0) / (phi0 dt tau), gamma = solver.volume_relaxation
+ * (the relaxed density-invariance term of Asai et al. 2012, on the kernel sum
+ * phi = sum V W so that it holds with two fluids), tau the step the flow alone
+ * allows (dtctl.c: dt_flow >= dt): with tau = dt it grew without bound as a
+ * high viscosity shrank dt (interior_row). A fluid particle with fewer than
+ * solver.min_fluid_neighbours fluid neighbours is a drop: its row is P = 0. */
 #include "physics.h"
 #include "porous.h"
 
@@ -78,7 +89,7 @@ static void dirichlet_row(isph_sim *s, int i) {
 /* Pair coefficient kbar_ij: 2 / (rho_i + rho_j), the harmonic mean of 1/rho;
  * in a porous scene the harmonic mean of the mobilities eta d / rho
  * (porous.c), which keeps the normal flux continuous across a diffuse porous
- * interface (PHYSICS §3.1). */
+ * interface (the harmonic mean of Cleary & Monaghan 1999). */
 static isph_real pair_mobility(const isph_sim *s, int i, int j) {
   if (ISPH_SIM_POROUS(s)) return isph_porous_pair_mobility(s, i, j);
   return 2 / (s->rho[i] + s->rho[j]);

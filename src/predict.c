@@ -48,7 +48,8 @@ void isph_predict(isph_sim *s, isph_real dt) {
     ny = sn > 0 ? -s->swy[i] / sn : 0;
     for (k = g->row[i]; k < g->row[i + 1]; k++) {
       int j = g->col[k];
-      /* porous: m_j / eta_j, the fluid mass per bulk volume V_j rho_j (PHYSICS §8.3 on u_d) */
+      /* porous: m_j / eta_j, the fluid mass per bulk volume V_j rho_j (the laminar term acts on u_d:
+       * seed eq. 1b has nu lap u_d) */
       isph_real mj = ISPH_SIM_POROUS(s) ? s->m[j] / s->eta[j] : s->m[j];
       isph_real c = mj * s->plf[k] / (s->rho[i] + s->rho[j]);
       if (j < s->n_fluid) {
@@ -62,7 +63,7 @@ void isph_predict(isph_sim *s, isph_real dt) {
     }
     if (ISPH_SIM_POROUS(s)) { /* seed eq. (1b): -(eta/rho) grad P + eta g = -(eta/rho)(grad P - rho g),
                                * gravity goes with the pressure (ppe.c); the body force drives u_d
-                               * as it is (README "Porous media") */
+                               * as it is (tests/measured/porous.md) */
       s->us[i] = s->u[i] + dt * (s->prm.body_force[0] + nu4 * lx);
       s->vs[i] = s->v[i] + dt * (s->prm.body_force[1] + nu4 * ly);
     } else {

@@ -30,11 +30,12 @@
  * hydrostatic continuation of the pressure into the deep walls (it made
  * +0.56 J/m in one step of the dam break's plunging breaker).
  *
- * Measured (README "Energy"): a projection never raised the kinetic energy of
+ * Measured (tests/measured/energy.md): a projection never raised the kinetic energy of
  * 1000 random fields (tests/unit/test_projection.c); the dam break with walls
  * at 1.2 m runs to T = 12 with KE + PE rising at most 0.08 % of its available
  * energy above its running minimum and no particle lost; the Buchner tank's
- * P1 plateau is 6-11 % under the measured one (the compact projection's 33 %).
+ * P1 plateau is 7 % over the measured one (tests/validation/test_impact.c;
+ * the compact projection's was 33 % under it).
  * Its weakness is a tank at rest: a smooth near-bed circulation grows to
  * 5e-2 m/s in cases/hydrostatic.case within 0.2 s (the compact projection
  * holds it at 1e-4 m/s), so the default stays compact and the violent cases

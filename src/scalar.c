@@ -1,4 +1,4 @@
-/* Scalar transport and the density it sets (seed eqs. 2 and 8; PHYSICS §8.1-8.2).
+/* Scalar transport and the density it sets (seed eqs. 2 and 8).
  *
  *   DC/Dt = div(Gamma_eff grad C),  Gamma_eff = Gamma + nu_t / Sc_t
  *
@@ -34,7 +34,7 @@ void isph_scalar_diffuse(isph_sim *s, isph_real dt) {
       int j = g->col[k];
       if (j >= nf || j == i) continue;
       isph_real w = s->m[j] / (ri * s->rho[j]);
-      /* porous: V_j for m_j / rho_j with a symmetric pair weight, 1 / sqrt(eta_i eta_j) (PHYSICS §8.1) */
+      /* porous: V_j for m_j / rho_j with a symmetric pair weight, 1 / sqrt(eta_i eta_j), keeps the solute conserved */
       if (ISPH_SIM_POROUS(s)) w /= isph_sqrt(s->eta[i] * s->eta[j]);
       sum += w * (gi + s->rho[j] * gamma_eff(s, j)) * (s->c[i] - s->c[j]) * s->plf[k];
     }

@@ -204,8 +204,8 @@ static isph_real interface_distance(const isph_params *p, const isph_real r[4], 
 /* C at t = 0: 1 inside the scalar.N regions, 0 outside, or the ramp of width
  * scalar.width across their interfaces (a diffuse interface of miscible
  * fluids; a sharp step puts the density jump between two particle rows, and
- * the pairs that straddle it off-centre force a tank at rest, README "Two
- * fluids"). The largest value over the regions. */
+ * the pairs that straddle it off-centre force a tank at rest,
+ * tests/measured/two_fluids.md). The largest value over the regions. */
 static isph_real initial_c(const isph_params *p, isph_real x, isph_real y) {
   isph_real c = 0;
   int k;
@@ -235,14 +235,14 @@ static void lay_out(isph_sim *s) {
       s->m[k] = mass;
       if (s->c && c == FLUID) {
         isph_real ck = initial_c(p, s->x[k], s->y[k]);
-        if (ck > 0) { /* rho = rho_1 + (rho_2 - rho_1) C, mass fixed from here on (README "Two fluids") */
+        if (ck > 0) { /* rho = rho_1 + (rho_2 - rho_1) C, mass fixed from here on (tests/measured/two_fluids.md) */
           s->c[k] = ck;
           s->rho[k] = ck == 1 ? p->scalar_rho : p->rho + (p->scalar_rho - p->rho) * ck;
           s->m[k] = s->rho[k] * p->dx * p->dx;
         }
       }
       /* inside a porous zone the lattice cell holds fluid in its pores only:
-       * m = eta rho dx^2, so that V = m / (eta rho) = dx^2 (PHYSICS §7.2) */
+       * m = eta rho dx^2, so that V = m / (eta rho) = dx^2 (the paper's varying representative volume) */
       if (s->eta && c == FLUID) s->m[k] *= isph_porosity_at(p, s->kern.h, s->x[k], s->y[k], NULL);
     }
   if (s->eta) isph_porosity_fill(p, s->kern.h, s->n, s->n_fluid, s->x, s->y, s->eta);

@@ -1,4 +1,4 @@
-/* Fickian particle shifting (PHYSICS §6.2).
+/* Fickian particle shifting (Lind, Xu, Stansby & Rogers 2012).
  *
  * dr_i = -D grad C_i,  grad C_i = sum_j V_j [1 + R (W_ij / W(dx))^4] grad_i W_ij
  * (Lind, Xu, Stansby & Rogers 2012, R = 0.2, n = 4), D = A h |u_i| dt
@@ -15,10 +15,18 @@
  * particles) it carries momentum from one current to the other as a
  * viscosity would, and it changes sum m u. Without it the lock exchange's
  * front runs at Fr = 0.450 instead of 0.423 (free surface, H/20) and under
- * the rigid lid at 0.449 instead of 0.439 (README "Two fluids"); the dam
+ * the rigid lid at 0.449 instead of 0.439 (tests/measured/two_fluids.md); the dam
  * break's impact on the far wall needs it (without, a particle at the
  * wall's foot blows up at t = 0.258 s), so it stays the default and the two
  * lock-exchange cases switch it off.
+ *
+ * Two choices keep shifting from making energy (tests/measured/energy.md):
+ * shift.keep_centre takes the mass-weighted mean out of the displacements
+ * (shifting moves particles, not fluid: no work against gravity), and
+ * shift.energy_bound scales the velocity corrections by one factor lambda in
+ * [0, 1] so that together they add no kinetic energy,
+ * sum m (u . du lambda + |du|^2 lambda^2 / 2) <= 0. The particles whose
+ * shift was cut to shift.max are counted (series.csv shift_capped).
  *
  * All displacements are computed from the unshifted state, then applied, so
  * the result does not depend on the particle order. The shifts are stored in

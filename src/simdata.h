@@ -91,7 +91,8 @@ int isph_sim_reached(const isph_sim *s, double when);
 #define ISPH_SIM_POROUS(s) (ISPH_WITH_POROUS && (s)->eta != NULL)
 
 /* Representative (bulk) volume V_j = m_j / (eta_j rho_j) of seed eq. (1b)
- * (PHYSICS §1, §7.2), used in every kernel sum; m_j / rho_j without porous
+ * (the paper's "varying representative volume"), used in every kernel sum;
+ * m_j / rho_j without porous
  * zones (the same bits as before porosity existed). */
 static inline isph_real isph_sim_volume(const isph_sim *s, int j) {
   if (ISPH_SIM_POROUS(s)) return s->m[j] / (s->rho[j] * s->eta[j]);
@@ -99,8 +100,8 @@ static inline isph_real isph_sim_volume(const isph_sim *s, int j) {
 }
 
 /* Mobility ratio mu_i = eta_i d_i of fluid particle i: the PPE coefficient
- * and the pressure correction are (mu_i / rho_i) grad P (PHYSICS §2.2 step 9
- * with the drag folded in, §7.4); 1 without porous zones. */
+ * and the pressure correction are (mu_i / rho_i) grad P (seed eq. 1b with the
+ * drag folded into the projection, porous.h); 1 without porous zones. */
 static inline isph_real isph_sim_mobility(const isph_sim *s, int i) {
   if (ISPH_SIM_POROUS(s)) return s->eta[i] * s->dfac[i];
   return 1;

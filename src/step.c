@@ -1,26 +1,31 @@
-/* One projection step (PHYSICS §2.2; README "One time step"):
+/* One projection step (Cummins & Rudman 1999, first order in time, with the
+ * seed's eq. 1b in porous zones; README "One time step"):
  *
  *  0. porosity eta_i at the particles (porous scenes)     porous.c
- *  1. dt from the CFL, viscous and force limits          dtctl.c
+ *  1. dt from the CFL, viscous, force, pressure-wave and
+ *     diffusive limits                                    dtctl.c
  *  2. neighbour lists (cell list, CSR)                     grid.c
  *  3. particle shifting, velocity Taylor-corrected        shift.c
  *  4. pair cache, kernel sums, position divergence,
  *     free-surface flags, wall terms                       pairs.c
  *  4b. scalar diffusion, density from C                   scalar.c
- *  5. wall no-slip velocities                             walls.c
+ *  5. wall velocities                                     walls.c
  *  6. predictor u* = u + dt (g + f + nu lap u)            predict.c
  *  6b. SPS turbulence stress, u* += dt div(tau)/rho       sps.c
  *  6c. Darcy-Forchheimer drag, u* /= 1 + dt c (porous)    porous.c
- *  7. PPE div((eta d/rho) grad P) = div u* / dt, CG       ppe.c, cg.c
- *     or the exact projection D G p = D u* / dt           projection.c
+ *  7. the pressure: solver.projection = compact, the PPE
+ *     div((eta d/rho) grad P) = div u* / dt by CG        ppe.c, cg.c
+ *     or exact, (K + eps A) p = -V D u* / dt             projection.c
  *  7b. wall pressures for output, from this solve         walls.c
  *  8. corrector u = u* - dt eta d grad P / rho,
  *     move with the seepage velocity u / eta              pgrad.c
- *  9. fluid kept out of walls                             walls.c
- *  9b. particles that left the fluid taken out (spray)    spray.c
- * 10. diagnostics, NaN check                              diag.c
- * Every sub-step that changes a velocity or a position books its change of
- * KE + PE in the step's energy ledger (isph/ledger.h). */
+ *  9. start-up settling (time.settle), fluid kept out
+ *     of walls                                            step.c, walls.c
+ * 10. spray taken out: the run fails only once its mass
+ *     passes run.max_out_fraction                         spray.c
+ * 11. diagnostics, NaN check, speed bound                 diag.c
+ * Each sub-step that changes a velocity or a position adds its change of
+ * KE + PE to the step's energy ledger (isph/ledger.h). */
 #include <string.h>
 
 #include "physics.h"

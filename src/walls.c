@@ -1,5 +1,9 @@
-/* Wall particles: no-slip velocities and output pressures (PHYSICS §6.1),
- * and the guard that keeps fluid out of walls. */
+/* Wall particles: their velocities and, with the compact projection, their
+ * output pressures (Adami, Hu & Adams 2012; the exact projection solves the
+ * wall pressures with the fluid's, projection.c), and the guard that keeps
+ * fluid out of walls: a fluid particle inside a wall rectangle is put back on
+ * its nearest face and its velocity into the wall removed (series.csv
+ * wall_clamps; its energy change is the ledger's e_clamp). */
 #include "physics.h"
 
 /* Shepard sums over the fluid neighbours of wall w: sum W_wf (returned),

@@ -29,8 +29,8 @@ typedef enum isph_preconditioner { /* solver.preconditioner */
 } isph_preconditioner;
 
 typedef enum isph_fs_mode { /* solver.free_surface */
-  ISPH_FS_IMPLICIT = 0, /* virtual zero-pressure completion of truncated supports (PHYSICS §5.2 v.1) */
-  ISPH_FS_EXPLICIT = 1, /* detection by position divergence, P = 0 eliminated (PHYSICS §5.1) */
+  ISPH_FS_IMPLICIT = 0, /* virtual linear-pressure completion of truncated supports (pairs.c) */
+  ISPH_FS_EXPLICIT = 1, /* detection by position divergence, P = 0 eliminated (ppe.c) */
   ISPH_FS_NONE = 2,     /* closed or periodic box: pressure fixed by zero mean */
   ISPH_FS_COUNT
 } isph_fs_mode;
@@ -41,7 +41,7 @@ typedef enum isph_pgrad_kind { /* solver.pressure_gradient */
   ISPH_PGRAD_DIFFERENCE_KGC = 2, /* G2 with the kernel-gradient correction L_i */
   ISPH_PGRAD_SUM = 3,           /* G3: -sum m_j (P_i + P_j) / (rho_i rho_j) grad W_ij (Grenier et al. 2009) */
   ISPH_PGRAD_HU_ADAMS = 4,      /* G5: -(1/m_i) sum (V_i^2 + V_j^2) Pt_ij grad W_ij (Hu & Adams 2009) */
-  ISPH_PGRAD_DENSITY_WEIGHTED = 5, /* G6: G5 with porosity, the paper's operator (PHYSICS §4) */
+  ISPH_PGRAD_DENSITY_WEIGHTED = 5, /* G6: G5 with porosity, the paper's operator (pgrad.c) */
   ISPH_PGRAD_COUNT
 } isph_pgrad_kind;
 
@@ -51,7 +51,8 @@ typedef enum isph_projection_kind { /* solver.projection */
   ISPH_PROJ_COUNT
 } isph_projection_kind;
 
-/* Permeability law of the porous zones (seed eq. 3; PHYSICS §7.1, §11 Q4). */
+/* Permeability law of the porous zones (seed eq. 3; Kozeny-Carman and Ergun
+ * have eta^3 where the seed prints eta^2: both are offered). */
 typedef enum isph_permeability_law { /* porous.permeability */
   ISPH_PERM_SEED = 0,          /* K = eta^2 d50^2 / (alpha (1 - eta)^2), as the seed prints it */
   ISPH_PERM_KOZENY_CARMAN = 1, /* K = eta^3 d50^2 / (alpha (1 - eta)^2) (Kozeny-Carman / Ergun) */
@@ -159,7 +160,7 @@ typedef struct isph_params {
   isph_real schmidt_t;      /* turbulent Schmidt number: eddy diffusivity nu_t / Sc_t */
   isph_real scalar[ISPH_MAX_RECTS][4]; /* x0 y0 x1 y1: C = 1 inside at t = 0 */
   int n_scalar;
-  /* porous zones (seed eqs. 1a, 1b, 3; PHYSICS §7): x0 y0 x1 y1 porosity d50 alpha */
+  /* porous zones (seed eqs. 1a, 1b, 3): x0 y0 x1 y1 porosity d50 alpha */
   isph_real porous[ISPH_MAX_RECTS][ISPH_POROUS_NCOMP];
   int n_porous;
   isph_real porous_width;   /* width of the porosity transition across a zone's edge, in h */

@@ -1,6 +1,6 @@
 /* The measurements of `make compare` (tests/tools/compare.c), apart from the driver
- * so that tests/unit/test_compare.c checks them. Definitions: README,
- * "Pressure-gradient operators compared". Sums are in double, in index order. */
+ * so that tests/unit/test_compare.c checks them. Definitions:
+ * tests/measured/operators.md. Sums are in double, in index order. */
 #ifndef ISPH_COMPARE_METRICS_H
 #define ISPH_COMPARE_METRICS_H
 

@@ -21,11 +21,7 @@ void tu_free(void *p) { free(p); }
 
 static FILE *open_ref(const char *name) {
   char path[512];
-  FILE *f;
   snprintf(path, sizeof path, "cases/ref/%s", name);
-  f = fopen(path, "r");
-  if (f) return f;
-  snprintf(path, sizeof path, "../shared/ref/%s", name);
   return fopen(path, "r");
 }
 

@@ -12,8 +12,8 @@ void tu_free(void *p);
 /* Read a CSV reference file; skips '#' comment lines and the header row.
  * Returns rows read; values[r*ncol + c] for numeric columns (non-numeric cells
  * read as NaN; the first column may be text: then its text goes to labels[r]
- * if labels is non-NULL, up to 31 chars). Looks in cases/ref/ first, then
- * ../shared/ref/. Returns -1 if the file is not found. */
+ * if labels is non-NULL, up to 31 chars), from cases/ref/. Returns -1 if the
+ * file is not found. */
 int tu_read_csv(const char *name, int ncol, double *values, char (*labels)[32], int max_rows);
 
 /* ---- whole cases ---------------------------------------------------------- */

@@ -4,7 +4,7 @@
  * initial state can release, keep the fluid mass bit for bit, and leave no
  * fluid particle inside a wall or outside the domain after any step. Where
  * the method cannot run a setting, the solver must refuse it with a message
- * naming the key. README "Stability at the extremes" lists
+ * naming the key. tests/measured/extremes.md lists
  * every extreme with its measured outcome. */
 #include <math.h>
 #include <setjmp.h>

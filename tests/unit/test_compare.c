@@ -141,7 +141,7 @@ static double budget_drift(const char *op, int steps) {
 }
 
 /* The momentum box: a conservative operator keeps the budget to round-off;
- * the difference form, not conservative (PHYSICS §4), is measured above it. */
+ * the difference form, not conservative (src/pgrad.c), is measured above it. */
 static void test_momentum_budget(void **state) {
   const int steps = 100;
   /* every velocity rounded at each step (relative eps: 1.1e-16 double, 6e-8

@@ -12,7 +12,7 @@
 #include "kernel.h"
 
 static const isph_kernel_kind kinds[3] = {ISPH_KERNEL_WENDLAND_C2, ISPH_KERNEL_CUBIC, ISPH_KERNEL_QUINTIC};
-/* h / particle spacing of the brief (PHYSICS §9: 1.2-1.5 typical). */
+/* h / particle spacing: 1.2-1.5 is the usual range for the cubic and Wendland kernels. */
 static const double ratios[3] = {1.2, 1.3, 1.5};
 #define DX 0.01 /* particle spacing [m] */
 /* The quadrature lattice for the integral identities is FINE times finer than
@@ -97,7 +97,7 @@ static void test_integral_is_one(void **state) {
 }
 
 /* (f) position divergence div r = -sum_j V_j r_ij . grad_i W_ij = d = 2
- * (free-surface detection, PHYSICS §5.1). Tolerance 1e-3, same reasons as (a). */
+ * (free-surface detection, src/pairs.c). Tolerance 1e-3, same reasons as (a). */
 static void test_position_divergence(void **state) {
   int a, b;
   (void)state;

@@ -3,7 +3,7 @@
  * surface row and rho g (y_s - y) below it, u* = g dt, and the acceleration
  * error |a_P + g| / g of each operator by particle class. A still tank stays
  * still only where that error is zero; this is why the default operator is
- * the difference form with the kernel-gradient correction (README "Choices").
+ * the difference form with the kernel-gradient correction (tests/measured/operators.md).
  *
  *   class     particles
  *   bulk      full support (div r >= 1.9), no wall neighbour

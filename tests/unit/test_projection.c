@@ -11,7 +11,7 @@
  * (ppe.c + pgrad.c, its gradient not the adjoint of its divergence) is
  * measured on the same fields for comparison: it happens not to raise the
  * energy of any of them, but nothing guarantees it, and in the dam break's
- * impact it does (the ledger's e_projection, README "Energy"). */
+ * impact it does (the ledger's e_projection, tests/measured/energy.md). */
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>

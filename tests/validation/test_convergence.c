@@ -18,7 +18,7 @@
  * shift.max = 0.05 dx per step binds, so the particles disorder and the
  * error moves with dt (50^2: 1.5 % at half the time step, 9.9 % at twice);
  * with the cap raised an amplitude excess that grows as dt shrinks takes
- * over (README "Convergence order"). Printed, not asserted as an order;
+ * over (tests/measured/tradeoff.md). Printed, not asserted as an order;
  * asserted: below 5 % at both resolutions, the level the shifting holds
  * (37 % at 50^2 without shifting). */
 #include <math.h>

@@ -1,5 +1,5 @@
 /* The implicit free surface (solver.free_surface = implicit, the default;
- * PHYSICS §5.2 variant 1; README "Free surface"): the PPE completes a
+ * tests/measured/free_surface.md): the PPE completes a
  * truncated support with virtual particles carrying the linear pressure that
  * vanishes on the surface, and the corrector's gradient sees the same
  * completed support (src/pairs.c: virtual_sums; src/pgrad.c: has_kgc). The
@@ -198,8 +198,8 @@ static void test_elliptic_drop(void **state) {
   /* inviscid, no gravity, the surface at P = 0: the kinetic energy is
    * conserved; 1.4 / 0.7 / 0.3 % gained at R/20, R/40, R/80. Bound 1 %. */
   TU_CHECK_LE(fabs((double)s->stats.kinetic_energy - ke0) / ke0, 0.01, "|KE - KE(0)| / KE(0)");
-  /* The centre pressure oscillates about the solution (README "Elliptic
-   * drop": the divergence of the moved particles' velocity, from which the
+  /* The centre pressure oscillates about the solution (tests/measured/
+   * free_surface.md: the divergence of the moved particles' velocity, from which the
    * projection takes the pressure of a strain, is 21 % off on a strained
    * lattice); its time integral, the impulse that decelerates the drop, is
    * within 10 % (-1.2 % at R/40; with Jacobi -1.3 / -2.1 / +0.6 % at R/20,

@@ -2,8 +2,8 @@
  * free surface (cases/lock_exchange.case): the front
  * Froude number of the dense current in the slumping phase against Benjamin
  * (1968) and the experiments of Shin, Dalziel & Linden (2004). The front and
- * the fit are those of `make compare` (tests/support/compare_metrics.h, README
- * "Pressure-gradient operators compared"). */
+ * the fit are those of `make compare` (tests/support/compare_metrics.h,
+ * tests/measured/operators.md). */
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>

@@ -1,6 +1,6 @@
 /* Miscible two-fluid building blocks: scalar transport against the erf
  * solution, and the pressure-gradient operators' consistency and momentum
- * conservation (PHYSICS §4, §8). Tolerances and their sources beside each
+ * conservation (src/scalar.c, src/pgrad.c). Tolerances and their sources beside each
  * assertion. */
 #include <math.h>
 #include <setjmp.h>

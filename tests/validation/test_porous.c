@@ -1,4 +1,4 @@
-/* Porous media (issue 5; seed eqs. 1a, 1b, 3; PHYSICS §2.2, §4, §7, §10.2):
+/* Porous media (issue 5; seed eqs. 1a, 1b, 3; tests/measured/porous.md):
  * the porosity field and permeability laws, the arrays a scene pays for, G6's
  * momentum conservation across a porous interface, and the validation cases:
  * Brinkman channel (fully porous and porous layer), Darcy column, porous layer
@@ -63,7 +63,7 @@ static void test_porosity_field(void **state) {
   p.permeability = ISPH_PERM_KOZENY_CARMAN;
   k = isph_porous_permeability(&p, 0, ISPH_R(0.4));
   assert_true(fabs(k / (0.4 * 0.16e-4 / (150 * 0.36)) - 1) < (ISPH_REAL_FLOAT ? 1e-6 : 1e-12));
-  /* PHYSICS §7.4 table, crushed rock d50 = 15.9 mm, eta = 0.49, alpha = 150 (seed law):
+  /* crushed rock d50 = 15.9 mm, eta = 0.49, alpha = 150 (seed law), by hand:
    * K = 1.56e-6 m^2, nu eta / K = 0.31 1/s, F_ch eta / sqrt(K) = 164 1/m (3 figures) */
   p.permeability = ISPH_PERM_SEED;
   p.porous[0][4] = ISPH_R(0.49);
@@ -116,7 +116,7 @@ static void test_arrays_only_with_zones(void **state) {
   assert_true(porous.total - plain.total == porous.model[ISPH_MODEL_POROUS].bytes);
 }
 
-/* G6 (PHYSICS §4): pair weight eta_i eta_j (V_i^2 + V_j^2) Pt_ij is symmetric, so
+/* G6 (src/pgrad.c): pair weight eta_i eta_j (V_i^2 + V_j^2) Pt_ij is symmetric, so
  * sum m a = 0 also across a porous interface, on a jittered doubly periodic set
  * with random pressures and densities. */
 static void test_g6_conservative_across_interface(void **state) {
@@ -235,7 +235,8 @@ static double channel_l2(const char *label, int layer, const char *const *sets, 
   assert_non_null(s);
   eta = p.porous[0][4];
   K = isph_porous_permeability(&p, 0, p.porous[0][4]);
-  da = K / (eta * H * H); /* f + nu u'' - (nu eta / K) u = 0: Da = K / (eta H^2), G = rho f (README) */
+  /* f + nu u'' - (nu eta / K) u = 0: Da = K / (eta H^2), G = rho f (tests/measured/porous.md) */
+  da = K / (eta * H * H);
   U = p.body_force[0] * H * H / p.nu;
   printf("  %s: Da = K / (eta H^2) = %.5f\n", label, da);
   assert_true(fabs(da - 0.01) < 1e-6);
@@ -346,7 +347,7 @@ static void test_darcy_column(void **state) {
   TU_CHECK_LE(fabs(seep / (ud / p.porous[0][4]) - 1), 0.02, "Darcy column: seepage velocity error");
   /* the column's flux (volume-weighted mean u_d) is 5.0 % above Darcy's law: the
    * approximate projection's continuity error on the plug's faces, where the
-   * mobility drops by 4 (README "Porous media"); the bound, 6 %, keeps it from growing */
+   * mobility drops by 4 (tests/measured/porous.md); the bound, 6 %, keeps it from growing */
   TU_CHECK_LE(fabs(flux / ud - 1), 0.06, "Darcy column: column flux error");
   tu_sim_free(s);
 }
@@ -475,7 +476,7 @@ static void test_porous_dam_break(void **state) {
 #endif /* ISPH_WITH_POROUS */
 
 /* `test_porous [h035] KEY=VALUE...`: only the dam-break profiles, with these
- * case overrides (the alpha study of README "Porous media"), from 0.4 s to
+ * case overrides (the alpha study of tests/measured/porous.md), from 0.4 s to
  * 2.0 s; h035: the 0.35 m reservoir (cases/porous_dam_break_035.case) and its
  * one measured profile. */
 int main(int argc, char **argv) {

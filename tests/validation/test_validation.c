@@ -109,8 +109,8 @@ static void test_poiseuille(void **state) {
  * resolution; DFSPH (SPlisHSPlasH 2.16) started from a column at its rest
  * density runs +14.6 ... +20.2 % ahead as well (its "within 2.5 %" with the
  * default set-up comes from its particles starting at 80 % of the rest
- * density and the column packing down by 16 % in the first 50 ms; README
- * "Dam break"). One shift of the experiment's clock (its release is not
+ * density and the column packing down by 16 % in the first 50 ms;
+ * tests/measured/dam_break.md). One shift of the experiment's clock (its release is not
  * instantaneous) brings both columns within 5 %: kept as a diagnostic. */
 #define FRONT_DT 0.01 /* sampling interval of the front history, in T */
 #define FRONT_MAX 301 /* samples for T = 0 ... 3 */
@@ -236,7 +236,7 @@ static void test_dam_break(void **state) {
     printf("  T = %.3f: Z = %.3f, Martin & Moyce %.3f (%+.1f %%; at T - %.3f: %+.1f %%), Ritter bound %.3f\n", T, zs,
            Z, 100 * (zs - Z) / Z, shift, 100 * (zl - Z) / Z, 1 + 2 * T);
     /* Ritter's inviscid shallow-water front, Z = 1 + 2T (H = 2a: 2 sqrt(g H) t / a
-     * = 2T; ../shared/ref/analytic_Ritter_dambreak_dry.csv), is an upper bound */
+     * = 2T, Ritter 1892), is an upper bound */
     assert_true(zs < 1 + 2 * T);
   }
   printf("  the experiment's time origin lies dT = %.3f (%.1f ms) before the model's\n", shift, 1e3 * shift / k);
