@@ -89,10 +89,6 @@ static isph_status check_porous(const isph_params *p, const where *w) {
                            "porous.%d: d50 (%g m) and alpha (%g) must be positive", i + 1, (double)z[5],
                            (double)z[6]);
   }
-  if (p->n_porous > 0 && p->free_surface == ISPH_FS_IMPLICIT)
-    return isph_error_at(w->err, ISPH_E_INPUT, w->file, last(first, line(w, "solver.free_surface", 0)),
-                         "porous.1: solver.free_surface = implicit is not available in a porous scene "
-                         "(use explicit, or none for a closed box)");
   if (p->n_porous > 0 && p->pressure_gradient != ISPH_PGRAD_DIFFERENCE &&
       p->pressure_gradient != ISPH_PGRAD_DIFFERENCE_KGC && p->pressure_gradient != ISPH_PGRAD_DENSITY_WEIGHTED)
     return isph_error_at(w->err, ISPH_E_INPUT, w->file, last(first, line(w, "solver.pressure_gradient", 0)),

@@ -197,6 +197,10 @@ static void completion_walk(const isph_sim *s, int i, completion_sums *a) {
   isph_real gpx = s->step > 0 ? s->gpx[i] : s->rho[i] * s->prm.gravity[0];
   isph_real gpy = s->step > 0 ? s->gpy[i] : s->rho[i] * s->prm.gravity[1];
   long k;
+  if (s->step > 0 && ISPH_SIM_POROUS(s)) { /* there the reduced gradient grad P - rho g (ppe.c) */
+    gpx += s->rho[i] * s->prm.gravity[0];
+    gpy += s->rho[i] * s->prm.gravity[1];
+  }
   a->w = isph_kernel_w(&s->kern, 0);
   for (k = g->row[i]; k < g->row[i + 1]; k++) {
     int j = g->col[k];
@@ -260,6 +264,26 @@ static void surface_normal(const completion_sums *a, isph_real dirx, isph_real d
   *ny = by / len;
 }
 
+/* A porous scene projects the reduced pressure, P - rho g . r (ppe.c), whose
+ * pair step towards a virtual particle v is (P_v - P_i) - rho_i g.(r_v - r_i).
+ * The pressure part is the completion above; the gravity part follows from
+ * the same vanishing first moments of the full lattice:
+ *   PPE:      sum_v a_v rho_i g.(r_i - r_v) = rho_i g . m_i,
+ *             m_i = sum_j a_ij (r_j - r_i) over the present neighbours,
+ *   gradient: sum_v V_v rho_i g.(r_v - r_i) grad W = rho_i (B_full - B_i) g.
+ * Stored per unit density: g . m_i and (B_full - B_i) g. The still tank's
+ * hydrostatic P then has zero reduced steps to its virtual particles too
+ * (P_v = rho g (y_s - y_v)), and a lone drop (B_i = 0) falls with g. These
+ * do not depend on the normal, so a particle without a deficit direction
+ * gets them as well. */
+static void virtual_gravity(isph_sim *s, int i, const completion_sums *a, isph_real bf) {
+  const isph_real gx = s->prm.gravity[0], gy = s->prm.gravity[1];
+  isph_real *f = s->fsg + 3 * i;
+  f[0] = gx * a->mx + gy * a->my;
+  f[1] = (bf - a->pxx) * gx - a->pxy * gy;
+  f[2] = -a->pyx * gx + (bf - a->pyy) * gy;
+}
+
 static void virtual_sums(isph_sim *s, int i) {
   const isph_grid *g = &s->grid;
   completion_sums a = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
@@ -267,8 +291,10 @@ static void virtual_sums(isph_sim *s, int i) {
   isph_real *v = s->fsv + 3 * i;
   long k;
   v[0] = v[1] = v[2] = 0;
+  if (s->fsg) s->fsg[3 * i] = s->fsg[3 * i + 1] = s->fsg[3 * i + 2] = 0;
   if (!isph_pairs_completes(s, i)) return;
   completion_walk(s, i, &a);
+  if (s->fsg) virtual_gravity(s, i, &a, bf);
   len = isph_sqrt(a.defx * a.defx + a.defy * a.defy);
   if (!(len > 0)) return;
   surface_normal(&a, a.defx / len, a.defy / len, &nx, &ny);

@@ -16,7 +16,9 @@
  * With the implicit free surface, the difference form also sees the virtual
  * particles that complete a truncated support (pairs.c: virtual_sums): their
  * part of sum_j V_j (P_j - P_i) grad W is -P_i (B_full - B_i) n_i / delta_i,
- * the same completion the PPE uses.
+ * the same completion the PPE uses; in a porous scene, whose steps are those
+ * of the reduced pressure P - rho g . r, their gravity part adds
+ * -(B_full - B_i) g (pairs.c: virtual_gravity).
  *
  * Then u^{n+1} = u* - dt (grad P)_i / rho_i and x^{n+1} = x^n + dt u^{n+1}
  * (semi-implicit Euler: the position moves with the divergence-free velocity). */
@@ -78,9 +80,28 @@ static int has_l(const isph_sim *s, int i) {
  * instead extrapolates the pressure into the air in place of the PPE's
  * completion: the still tank blew up at 0.26 s (tests/measured/free_surface.md). */
 static int has_kgc(const isph_sim *s, int i) {
-  /* porous scenes keep L_i there: their reduced-gradient sum has no completion term yet */
-  return s->prm.pressure_gradient == ISPH_PGRAD_DIFFERENCE_KGC && has_l(s, i) &&
-         (!isph_pairs_completes(s, i) || ISPH_SIM_POROUS(s));
+  return s->prm.pressure_gradient == ISPH_PGRAD_DIFFERENCE_KGC && has_l(s, i) && !isph_pairs_completes(s, i);
+}
+
+/* The completed difference form's virtual part and its KGC: sx, sy (the
+ * fluid sum over rho_i plus the walls' part) gain the virtual particles'
+ * -P_i (B_full - B_i) n_i / (delta_i rho_i) (pairs.c: virtual_sums) and, in
+ * a porous scene, their reduced steps' gravity part -(B_full - B_i) g
+ * (pairs.c: virtual_gravity); under G2 + KGC the whole is scaled by the
+ * completed support's L = (2 / div r_full) I = lap_scale I (sim.c): without
+ * it these rows carry 2.6 % of rho g unbalanced, 2.6 times the reduced
+ * gravity of a 1 % lock exchange. */
+static void complete_sum(const isph_sim *s, int i, isph_real *sx, isph_real *sy) {
+  *sx -= s->p[i] * s->fsv[3 * i + 1] / s->rho[i];
+  *sy -= s->p[i] * s->fsv[3 * i + 2] / s->rho[i];
+  if (s->fsg) {
+    *sx -= s->fsg[3 * i + 1];
+    *sy -= s->fsg[3 * i + 2];
+  }
+  if (s->prm.pressure_gradient == ISPH_PGRAD_DIFFERENCE_KGC) {
+    *sx *= s->lap_scale;
+    *sy *= s->lap_scale;
+  }
 }
 
 /* -(grad P)_i / rho_i by G2; *fluid gets the fluid neighbours' own estimate
@@ -138,6 +159,15 @@ static grad difference(const isph_sim *s, int i, int complete, isph_real dt, gra
     a.y = -fluid->y;
     return a;
   }
+  if (porous && complete) { /* the reduced gradient over the completed support: gravity is in it */
+    grad w = wall_part(s, i, dt);
+    sx += w.x;
+    sy += w.y;
+    complete_sum(s, i, &sx, &sy);
+    a.x = -sx;
+    a.y = -sy;
+    return a;
+  }
   if (porous) {
     /* no usable fluid support (a few neighbours, or none: a splash drop): the
      * reduced steps would leave the particle without gravity, so the plain
@@ -157,17 +187,7 @@ static grad difference(const isph_sim *s, int i, int complete, isph_real dt, gra
     sx += w.x;
     sy += w.y;
   }
-  if (complete) {
-    sx -= s->p[i] * s->fsv[3 * i + 1] / s->rho[i];
-    sy -= s->p[i] * s->fsv[3 * i + 2] / s->rho[i];
-    if (s->prm.pressure_gradient == ISPH_PGRAD_DIFFERENCE_KGC) {
-      /* the KGC of the completed support: L = (2 / div r_full) I = lap_scale I
-       * (sim.c); without it these rows carry 2.6 % of rho g unbalanced, 2.6
-       * times the reduced gravity of a 1 % lock exchange */
-      sx *= s->lap_scale;
-      sy *= s->lap_scale;
-    }
-  }
+  if (complete) complete_sum(s, i, &sx, &sy);
   a.x = -sx;
   a.y = -sy;
   return a;

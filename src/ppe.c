@@ -123,7 +123,9 @@ static void interior_row(isph_sim *s, int i, isph_real dt) {
     }
     s->mat[k] = (explicit_fs && s->surface[j]) || (pinned && j == 0) ? 0 : -vi * a;
   }
-  if (s->fsv) diag += vi * s->fsv[3 * i]; /* implicit free surface: the virtual neighbours */
+  /* implicit free surface: the virtual neighbours, at the particle's own
+   * mobility (1 / rho_i, folded into fsv; eta_i d_i / rho_i in a porous scene) */
+  if (s->fsv) diag += vi * s->fsv[3 * i] * (ISPH_SIM_POROUS(s) ? isph_sim_mobility(s, i) : 1);
   /* a drop: too few fluid neighbours to carry a divergence (a lone particle
    * hugging a wall under the dam break's run-up jet had one, and its row,
    * a tiny diagonal against the walls' Neumann term, gave it -6e5 Pa and
@@ -138,6 +140,9 @@ static void interior_row(isph_sim *s, int i, isph_real dt) {
                              * volume source moves particles by dt^2 grad P / (rho (1 + dt c)),
                              * eta_i times less than the mobility says */
     isph_real mu = isph_sim_mobility(s, i);
+    /* with the implicit free surface the virtual neighbours' gravity part,
+     * mu_i g . m_i (pairs.c: virtual_gravity), goes to the right as well */
+    if (s->fsg) grav += mu * s->fsg[3 * i];
     s->rhs[i] = vi * (-divergence(s, i) / dt + grav + mu * (qx * s->hwx[i] + qy * s->hwy[i]));
     /* not on a porous interface: there the kernel sum of a well-spaced set is
      * not phi_full (V_j = m_j / (eta_j rho_j) varies over the support), and the

@@ -84,6 +84,9 @@ static isph_status carve(isph_sim *s, isph_arena *a, isph_error *err) {
   if (s->prm.pressure_gradient == ISPH_PGRAD_DIFFERENCE_KGC) TAKE(s->kgc, 4 * (long)nf, "kernel-gradient correction");
   a->group = ISPH_MODEL_IMPLICIT_FS;
   if (s->prm.free_surface == ISPH_FS_IMPLICIT) TAKE(s->fsv, 3 * (long)nf, "implicit free-surface completion");
+  a->group = ISPH_MODEL_POROUS;
+  if (s->prm.free_surface == ISPH_FS_IMPLICIT && s->with_porous)
+    TAKE(s->fsg, 3 * (long)nf, "porous free-surface completion");
   a->group = ISPH_MODEL_CORE;
   TAKE(s->pgx, np, "pair kernel gradient x");
   TAKE(s->pgy, np, "pair kernel gradient y");

@@ -53,6 +53,9 @@ struct isph_sim {
   isph_real *fsv;       /* implicit free surface: the virtual part of a truncated support, 3 per fluid
                          * particle: M_i / delta_i (PPE) and (B_full - B_i) n_i / delta_i (gradient),
                          * pairs.c; carved for solver.free_surface = implicit only */
+  isph_real *fsg;       /* implicit free surface in a porous scene: gravity's part of the virtual
+                         * neighbours' reduced steps, 3 per fluid particle: g . m_i (PPE) and
+                         * (B_full - B_i) g (gradient), pairs.c; carved there only */
   isph_real *rhs;       /* PPE right-hand side ([n] with the exact projection) */
   unsigned char *pact;  /* [n] exact projection: the particle's pressure is an unknown */
   isph_real *psx, *psy; /* [n] exact projection: S_r = sum_k V_k grad W_rk over all neighbours */

@@ -2,7 +2,8 @@
  * the porosity field and permeability laws, the arrays a scene pays for, G6's
  * momentum conservation across a porous interface, and the validation cases:
  * Brinkman channel (fully porous and porous layer), Darcy column, porous layer
- * at rest, dam break through a porous dam (Liu et al. 1999). Tolerances and
+ * at rest, dam break through a porous dam (Liu et al. 1999), the density
+ * current through a porous block (its upper layer). Tolerances and
  * their sources beside each assertion. */
 #include <math.h>
 #include <setjmp.h>
@@ -83,12 +84,14 @@ static void test_porosity_field(void **state) {
   }
 }
 
-/* The plan's arrays of the porous model: porosity and drag factor, by name. */
+/* The plan's arrays of the porous model by name: porosity, drag factor and,
+ * with the implicit free surface, the gravity part of its completion. */
 static int porous_arrays(const isph_plan *pl) {
   int k, n = 0;
   for (k = 0; k < pl->narrays; k++)
     if (pl->array[k].model == ISPH_MODEL_POROUS) {
-      assert_true(strcmp(pl->array[k].what, "porosity") == 0 || strcmp(pl->array[k].what, "drag factor") == 0);
+      assert_true(strcmp(pl->array[k].what, "porosity") == 0 || strcmp(pl->array[k].what, "drag factor") == 0 ||
+                  strcmp(pl->array[k].what, "porous free-surface completion") == 0);
       n++;
     }
   return n;
@@ -100,19 +103,20 @@ static void test_arrays_only_with_zones(void **state) {
   isph_params p;
   isph_error err;
   int nf, nw;
-  static const char *const explicit_fs[] = {"solver.free_surface=explicit"}; /* as the porous case */
+  static const char *const implicit_fs[] = {"solver.free_surface=implicit"}; /* as the porous case */
   (void)state;
-  assert_int_equal(tu_load_case("cases/hydrostatic.case", explicit_fs, 1, &p), 0);
+  assert_int_equal(tu_load_case("cases/hydrostatic.case", implicit_fs, 1, &p), 0);
   assert_int_equal(isph_sim_plan(&p, &plain, &err), ISPH_OK);
   assert_int_equal(porous_arrays(&plain), 0);
   assert_true(plain.model[ISPH_MODEL_POROUS].bytes == 0);
   assert_int_equal(tu_load_case("cases/porous_layer_rest.case", NULL, 0, &p), 0);
   assert_int_equal(isph_sim_plan(&p, &porous, &err), ISPH_OK);
   assert_int_equal(isph_sim_count(&p, &nf, &nw, &err), ISPH_OK);
-  assert_int_equal(porous_arrays(&porous), 2);
-  /* the same particles: eta for every particle, the drag factor per fluid particle */
-  assert_true(porous.total - plain.total >= (size_t)(nf + nw + nf) * sizeof(isph_real));
-  assert_true(porous.total - plain.total < (size_t)(nf + nw + nf) * sizeof(isph_real) + 2 * ISPH_ALIGN);
+  assert_int_equal(porous_arrays(&porous), 3);
+  /* the same particles: eta for every particle, the drag factor and the completion's
+   * gravity part (3 reals) per fluid particle */
+  assert_true(porous.total - plain.total >= (size_t)(nf + nw + 4 * nf) * sizeof(isph_real));
+  assert_true(porous.total - plain.total < (size_t)(nf + nw + 4 * nf) * sizeof(isph_real) + 3 * ISPH_ALIGN);
   assert_true(porous.total - plain.total == porous.model[ISPH_MODEL_POROUS].bytes);
 }
 
@@ -380,8 +384,10 @@ static void test_porous_layer_rest(void **state) {
   /* issue 5: no fluid particle inside a porous zone flagged as free surface, in any step */
   assert_true(inside > 0);
   TU_CHECK_LE(flagged, 0, "particle-steps inside the layer flagged as surface");
-  /* as the clear tank (tests/validation/test_validation.c, issue 3): bed pressure within 2 % */
-  TU_CHECK_LE(fabs(pbed - rho * g * H) / (rho * g * H), 0.02, "bed pressure error / (rho g H)");
+  /* as the clear tank (tests/validation/test_validation.c): bed pressure within 0.5 % of rho g H
+   * (the implicit free surface completes the porous path too: 0.02 % measured; 2 % was the
+   * bound with the explicit one, whose P = 0 row sits on the top particles, dx/2 too low) */
+  TU_CHECK_LE(fabs(pbed - rho * g * H) / (rho * g * H), 0.005, "bed pressure error / (rho g H)");
   tu_sim_free(s);
 }
 
@@ -473,6 +479,39 @@ static void test_porous_dam_break(void **state) {
            0.015, "porous dam break: worst RMS, 0.4-2.0 s [m]");
 }
 
+/* ---- density current through a porous block ------------------------------------ */
+
+/* cases/density_current_porous.case to 3 s (the dense current reaches the
+ * block at 1.6 s and is held at its upstream face): the largest speed of the
+ * fluid above the block's top (y > 0.06 m), every step. A parcel driven by
+ * the buoyancy of the lock cannot gain more kinetic energy per unit mass than
+ * the reduced potential g' H it can release (g' = g (rho_2 - rho_1) / rho_1,
+ * H = 0.1 m): speed <= sqrt(2 g' H) = 0.140 m/s. Measured 0.129 m/s with the
+ * implicit free surface; with the explicit one the upper layer reached
+ * 0.52 m/s by 1 s (tests/measured/porous.md). */
+static void test_density_current_upper_layer(void **state) {
+  const double g = 9.81, drho = 0.01, H = 0.1, block_top = 0.06;
+  isph_params p;
+  isph_sim *s;
+  double vmax = 0;
+  int i;
+  (void)state;
+  assert_int_equal(tu_load_case("cases/density_current_porous.case", NULL, 0, &p), 0);
+  s = tu_sim_new(&p);
+  assert_non_null(s);
+  while (s->t < 3 - 1e-9) {
+    step_ok(s);
+    for (i = 0; i < s->n_fluid; i++)
+      if (s->y[i] > block_top) {
+        double v = sqrt((double)s->u[i] * s->u[i] + (double)s->v[i] * s->v[i]);
+        if (v > vmax) vmax = v;
+      }
+  }
+  printf("  density current, 0-3 s: %ld steps, largest speed above the block %.4f m/s\n", s->step, vmax);
+  TU_CHECK_LE(vmax, sqrt(2 * g * drho * H), "largest speed above the block / sqrt(2 g' H) [m/s]");
+  tu_sim_free(s);
+}
+
 #endif /* ISPH_WITH_POROUS */
 
 /* `test_porous [h035] KEY=VALUE...`: only the dam-break profiles, with these
@@ -507,6 +546,7 @@ int main(int argc, char **argv) {
       cmocka_unit_test(test_darcy_column),
       cmocka_unit_test(test_porous_layer_rest),
       cmocka_unit_test(test_porous_dam_break),
+      cmocka_unit_test(test_density_current_upper_layer),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 #endif
