@@ -5,6 +5,7 @@
 #define ISPH_ISPH_H
 
 #include "isph/config.h" /* capacities and switches */
+#include "isph/ledger.h" /* the energy ledger of a step */
 #include "isph/output.h" /* what a run writes: formats, options, run state */
 #include "isph/params.h" /* the parameters of a case, reading and checking a case */
 #include "isph/real.h"   /* isph_real: float or double */
