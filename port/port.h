@@ -20,6 +20,17 @@ typedef struct isph_sink {
 
 /* Open `name` for writing, truncating it. Returns 0 or -1. */
 int isph_port_sink_open(isph_sink *s, const char *name);
+/* Open `name` for writing at its end, creating it when missing (a series
+ * that a restart continues). Returns 0 or -1. */
+int isph_port_sink_append(isph_sink *s, const char *name);
+/* Create `name` for writing only if no file of that name exists, in one
+ * step that no other process can split (O_CREAT | O_EXCL: the output
+ * folder's lock). Returns 0, 1 when the name exists already, or -1. */
+int isph_port_sink_create(isph_sink *s, const char *name);
+/* Push the bytes written so far out of the process and onto the medium
+ * (fflush + fsync): after it they survive the process being killed and,
+ * where the platform can promise it, a power cut. Returns 0 or -1. */
+int isph_port_sink_sync(isph_sink *s);
 /* Write n bytes. Returns 0, or -1 if not all bytes were accepted. */
 int isph_port_sink_write(isph_sink *s, const void *bytes, size_t n);
 /* Flush and close. Returns 0, or -1 if any write or the close failed. */
@@ -27,6 +38,8 @@ int isph_port_sink_close(isph_sink *s);
 /* Replace `to` by `from` atomically where the platform can (rename(2)).
  * Returns 0 or -1. */
 int isph_port_rename(const char *from, const char *to);
+/* Remove the file `name`. Returns 0, or -1 (also when there is none). */
+int isph_port_remove(const char *name);
 
 /* A named byte source (case files, restart frames). */
 typedef struct isph_source {
@@ -36,6 +49,19 @@ int isph_port_source_open(isph_source *s, const char *name);
 /* Read up to n bytes; returns the count read (0 at the end) or -1. */
 long isph_port_source_read(isph_source *s, void *bytes, size_t n);
 void isph_port_source_close(isph_source *s);
+
+/* The reason the last failed open, create, rename or remove of this port
+ * gave ("No such file or directory", strerror on a host), or "" when the
+ * platform has none. Valid until the next port call. */
+const char *isph_port_error_text(void);
+
+/* ---- processes (the output folder's lock) -------------------------------------- */
+
+/* This program's process id (> 0; 1 where there are no processes). */
+long isph_port_process_id(void);
+/* 1 when a process with this id is running (it may belong to another
+ * user), 0 when none is; a platform with one program only says 0. */
+int isph_port_process_alive(long pid);
 
 /* Log levels. */
 #define ISPH_LOG_ERROR 0

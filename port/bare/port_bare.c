@@ -132,6 +132,41 @@ int isph_port_sink_open(isph_sink *s, const char *name) {
   return s->handle ? 0 : -1;
 }
 
+/* A RAM file continues where it ends; semihosting has an append mode, but
+ * the board never continues a file on the host: refused. */
+int isph_port_sink_append(isph_sink *s, const char *name) {
+  ram_file *f = is_ram(name) ? ram_find(name) : NULL;
+  size_t len = f ? f->len : 0;
+  s->failed = 0;
+  s->handle = NULL;
+  if (!is_ram(name)) return -1;
+  f = ram_create(name);
+  if (!f) return -1;
+  f->len = len;
+  s->handle = f;
+  return 0;
+}
+
+/* One program and no other writer: "exclusive" is "not there yet" (a host
+ * file is probed by opening it for reading). */
+int isph_port_sink_create(isph_sink *s, const char *name) {
+  s->failed = 0;
+  s->handle = NULL;
+  if (is_ram(name) ? ram_find(name) != NULL : 0) return 1;
+  if (!is_ram(name)) {
+    host_file *f = (host_file *)host_open(name, 0);
+    if (f) {
+      isph_bare_host_close(f->fd);
+      f->fd = -1;
+      return 1;
+    }
+  }
+  return isph_port_sink_open(s, name);
+}
+
+/* Every write went straight to RAM or to the host: nothing is held back. */
+int isph_port_sink_sync(isph_sink *s) { return s->handle && !s->failed ? 0 : -1; }
+
 int isph_port_sink_write(isph_sink *s, const void *bytes, size_t n) {
   int kind;
   if (!s->handle || s->failed) return -1;
@@ -179,6 +214,25 @@ int isph_port_rename(const char *from, const char *to) {
   if (!f || f->open || strlen(to) >= ISPH_BARE_NAME_MAX || (old && old->open)) return -1;
   if (old && old != f) old->name[0] = '\0';
   strcpy(f->name, to);
+  return 0;
+}
+
+/* A RAM file is forgotten; the chip layer has no remove for host files. */
+int isph_port_remove(const char *name) {
+  ram_file *f = is_ram(name) ? ram_find(name) : NULL;
+  if (!f || f->open) return -1;
+  f->name[0] = '\0';
+  f->len = 0;
+  return 0;
+}
+
+const char *isph_port_error_text(void) { return ""; }
+
+/* ---- processes: one program, no other ------------------------------------------ */
+
+long isph_port_process_id(void) { return 1; }
+int isph_port_process_alive(long pid) {
+  (void)pid;
   return 0;
 }
 

@@ -1,11 +1,31 @@
-/* The POSIX port: files through stdio, clock_gettime, stderr log. */
+/* The POSIX port: files through stdio (open(2) for the exclusive create,
+ * fsync(2) for the sync), clock_gettime, kill(pid, 0) for a process check,
+ * stderr log. */
 #define _POSIX_C_SOURCE 200809L
+#include <errno.h>
+#include <fcntl.h>
+#include <signal.h>
 #include <stdio.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <sys/types.h>
 #include <time.h>
 #include <unistd.h>
 
 #include "port.h"
+
+static char error_text[128]; /* strerror of the last failed file call */
+
+static int failed_call(void) {
+  const char *why = strerror(errno);
+  size_t n = strlen(why);
+  if (n >= sizeof error_text) n = sizeof error_text - 1;
+  memcpy(error_text, why, n);
+  error_text[n] = '\0';
+  return -1;
+}
+
+const char *isph_port_error_text(void) { return error_text; }
 
 double isph_port_clock(void) {
   struct timespec ts;
@@ -16,7 +36,43 @@ double isph_port_clock(void) {
 int isph_port_sink_open(isph_sink *s, const char *name) {
   s->failed = 0;
   s->handle = fopen(name, "wb");
-  return s->handle ? 0 : -1;
+  return s->handle ? 0 : failed_call();
+}
+
+int isph_port_sink_append(isph_sink *s, const char *name) {
+  s->failed = 0;
+  s->handle = fopen(name, "ab");
+  return s->handle ? 0 : failed_call();
+}
+
+int isph_port_sink_create(isph_sink *s, const char *name) {
+  int fd = open(name, O_WRONLY | O_CREAT | O_EXCL, 0666);
+  s->failed = 0;
+  s->handle = NULL;
+  if (fd < 0) return errno == EEXIST ? (failed_call(), 1) : failed_call();
+  s->handle = fdopen(fd, "wb");
+  if (!s->handle) {
+    failed_call();
+    close(fd);
+    remove(name);
+    return -1;
+  }
+  return 0;
+}
+
+int isph_port_sink_sync(isph_sink *s) {
+  FILE *f = (FILE *)s->handle;
+  if (!f || s->failed) return -1;
+  if (fflush(f) != 0) {
+    s->failed = 1;
+    return failed_call();
+  }
+  /* a pipe or terminal has no medium to reach: EINVAL, nothing lost */
+  if (fsync(fileno(f)) != 0 && errno != EINVAL && errno != ENOTSUP) {
+    s->failed = 1;
+    return failed_call();
+  }
+  return 0;
 }
 
 int isph_port_sink_write(isph_sink *s, const void *bytes, size_t n) {
@@ -39,11 +95,21 @@ int isph_port_sink_close(isph_sink *s) {
   return bad ? -1 : 0;
 }
 
-int isph_port_rename(const char *from, const char *to) { return rename(from, to) == 0 ? 0 : -1; }
+int isph_port_rename(const char *from, const char *to) { return rename(from, to) == 0 ? 0 : failed_call(); }
+
+int isph_port_remove(const char *name) { return remove(name) == 0 ? 0 : failed_call(); }
 
 int isph_port_source_open(isph_source *s, const char *name) {
+  struct stat st;
   s->handle = fopen(name, "rb");
-  return s->handle ? 0 : -1;
+  if (!s->handle) return failed_call();
+  if (fstat(fileno((FILE *)s->handle), &st) == 0 && S_ISDIR(st.st_mode)) { /* fopen takes a folder */
+    fclose((FILE *)s->handle);
+    s->handle = NULL;
+    errno = EISDIR;
+    return failed_call();
+  }
+  return 0;
 }
 
 long isph_port_source_read(isph_source *s, void *bytes, size_t n) {
@@ -57,6 +123,14 @@ long isph_port_source_read(isph_source *s, void *bytes, size_t n) {
 void isph_port_source_close(isph_source *s) {
   if (s->handle) fclose((FILE *)s->handle);
   s->handle = NULL;
+}
+
+long isph_port_process_id(void) { return (long)getpid(); }
+
+/* kill with signal 0 only asks: EPERM means the process exists but is another user's. */
+int isph_port_process_alive(long pid) {
+  if (pid <= 0 || (long)(pid_t)pid != pid) return 0;
+  return kill((pid_t)pid, 0) == 0 || errno == EPERM;
 }
 
 static int progress_open; /* a \r progress line is on the terminal */

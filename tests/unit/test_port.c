@@ -1,6 +1,7 @@
 /* The fake port every test links: a settable clock, sinks captured in memory
- * byte for byte, rename, failure injection (a sink that fails after N bytes,
- * opens that fail), sources read back in pieces, and a captured log. The
+ * byte for byte, rename, append, exclusive create, sync, remove, failure
+ * injection (a sink that fails after N bytes, opens that fail, a kill after
+ * N bytes), process ids, sources read back in pieces, and a captured log. The
  * posix port is checked by .ci/run through the isph command instead. */
 #include <stdarg.h>
 #include <stddef.h>
@@ -151,6 +152,81 @@ static void test_rename(void **state) {
   /* renaming what does not exist fails and changes nothing */
   assert_int_equal(isph_port_rename("missing", "frames.pvd"), -1);
   check_file("frames.pvd", "version 2, longer", 17);
+}
+
+/* Append continues a file (or makes one); create refuses a name that
+ * exists (1) without touching it; sync is counted; remove forgets a file
+ * and fails, with a reason, when there is none. */
+static void test_append_create_sync_remove(void **state) {
+  isph_sink s;
+  (void)state;
+  assert_int_equal(isph_port_sink_append(&s, "series.csv"), 0); /* missing: made */
+  assert_int_equal(write_text(&s, "t,dt\n"), 0);
+  assert_int_equal(isph_port_sink_close(&s), 0);
+  assert_int_equal(isph_port_sink_append(&s, "series.csv"), 0);
+  assert_int_equal(write_text(&s, "1,2\n"), 0);
+  assert_int_equal(isph_port_sink_sync(&s), 0);
+  assert_int_equal(isph_port_sink_sync(&s), 0);
+  assert_int_equal(isph_port_sink_close(&s), 0);
+  check_file("series.csv", "t,dt\n1,2\n", 9);
+  assert_int_equal(fake_port_syncs("series.csv"), 2);
+  assert_int_equal(isph_port_sink_create(&s, "lock"), 0);
+  assert_int_equal(write_text(&s, "pid 7"), 0);
+  assert_int_equal(isph_port_sink_close(&s), 0);
+  assert_int_equal(isph_port_sink_create(&s, "lock"), 1);
+  assert_null(s.handle);
+  check_file("lock", "pid 7", 5);
+  assert_int_equal(isph_port_remove("lock"), 0);
+  assert_null(fake_port_file("lock"));
+  assert_int_equal(isph_port_remove("lock"), -1);
+  assert_string_equal(isph_port_error_text(), "No such file or directory");
+  assert_int_equal(isph_port_sink_create(&s, "lock"), 0); /* free again */
+  assert_int_equal(isph_port_sink_close(&s), 0);
+}
+
+static void test_processes(void **state) {
+  (void)state;
+  assert_true(isph_port_process_id() > 0);
+  assert_int_equal(isph_port_process_alive(isph_port_process_id()), 1);
+  assert_int_equal(isph_port_process_alive(4242), 0);
+  fake_port_set_alive(4242, 1);
+  assert_int_equal(isph_port_process_alive(4242), 1);
+  fake_port_set_alive(4242, 0);
+  assert_int_equal(isph_port_process_alive(4242), 0);
+  fake_port_set_pid(77);
+  assert_int_equal(isph_port_process_id(), 77);
+  assert_int_equal(isph_port_process_alive(77), 1);
+}
+
+/* The kill: the write that crosses the point keeps the bytes up to it; then
+ * everything reports success and changes nothing; back to life after. */
+static void test_crash_after(void **state) {
+  isph_sink s;
+  (void)state;
+  assert_int_equal(isph_port_sink_open(&s, "a"), 0);
+  assert_int_equal(write_text(&s, "0123"), 0);
+  assert_int_equal(isph_port_sink_close(&s), 0);
+  fake_port_crash_after(6);
+  assert_int_equal(isph_port_sink_open(&s, "b"), 0);
+  assert_int_equal(write_text(&s, "abcd"), 0);
+  assert_int_equal(fake_port_killed(), 0);
+  assert_int_equal(write_text(&s, "efgh"), 0); /* crosses byte 6: "ef" kept */
+  assert_int_equal(fake_port_killed(), 1);
+  assert_int_equal(write_text(&s, "ijkl"), 0);
+  assert_int_equal(isph_port_sink_close(&s), 0);
+  check_file("b", "abcdef", 6);
+  assert_int_equal(isph_port_rename("b", "a"), 0);
+  assert_int_equal(isph_port_remove("a"), 0);
+  assert_int_equal(isph_port_sink_open(&s, "a"), 0);
+  assert_int_equal(write_text(&s, "new"), 0);
+  assert_int_equal(isph_port_sink_close(&s), 0);
+  check_file("a", "0123", 4);
+  check_file("b", "abcdef", 6);
+  assert_int_equal(fake_port_bytes_written(), 10);
+  fake_port_crash_after(-1);
+  assert_int_equal(fake_port_killed(), 0);
+  assert_int_equal(isph_port_remove("a"), 0);
+  assert_null(fake_port_file("a"));
 }
 
 /* ---- failure injection --------------------------------------------------- */
@@ -396,6 +472,9 @@ int main(void) {
       cmocka_unit_test_setup(test_sink_capture, setup),
       cmocka_unit_test_setup(test_sink_large_and_interleaved, setup),
       cmocka_unit_test_setup(test_rename, setup),
+      cmocka_unit_test_setup(test_append_create_sync_remove, setup),
+      cmocka_unit_test_setup(test_processes, setup),
+      cmocka_unit_test_setup(test_crash_after, setup),
       cmocka_unit_test_setup(test_fail_after, setup),
       cmocka_unit_test_setup(test_fail_open, setup),
       cmocka_unit_test_setup(test_file_table_full, setup),
