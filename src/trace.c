@@ -47,4 +47,7 @@ void isph_state_trace(const isph_sim *s, char *line, size_t n) {
   hash(line, n, at, "surface", isph_hash_bytes(h0, s->surface, np));
 }
 
-uint64_t isph_state_image_hash(const void *image, size_t n) { return isph_hash_bytes(ISPH_HASH_INIT, image, n); }
+/* The bytes before the checksum (the last 8). */
+uint64_t isph_state_image_hash(const void *image, size_t n) {
+  return isph_hash_bytes(ISPH_HASH_INIT, image, n >= 8 ? n - 8 : 0);
+}

@@ -11,7 +11,9 @@ const char cli_usage[] =
     "Commands:\n"
     "  run CASE          run the case, writing frames and series.csv\n"
     "  info CASE         memory plan (bytes, total and per particle), models, capacities\n"
-    "  check CASE        read and check the case file only\n"
+    "  check CASE        read and check the case file only (with --restart FILE: and the\n"
+    "                    state file against it)\n"
+    "  check FRAME.bin   check a state file alone: version, length, checksum, values\n"
     "  fingerprint CASE  run and print the 64-bit hash of the final binary state\n"
     "\n"
     "Options:\n"
@@ -109,6 +111,14 @@ int cli_parse(int argc, char **argv, cli *c) {
     return usage_error("unknown command", c->command);
   if (!c->case_file) return usage_error("missing case file after", c->command);
   return 0;
+}
+
+void cli_print_escaped(FILE *f, const char *text) {
+  const unsigned char *t = (const unsigned char *)text;
+  for (; *t; t++) {
+    if (*t < 0x20 || *t == 0x7f) fprintf(f, "\\x%02x", (unsigned)*t); /* no raw escape codes on a terminal */
+    else fputc(*t, f);
+  }
 }
 
 int cli_report(const isph_error *e) {

@@ -4,6 +4,8 @@
 #ifndef ISPH_CLI_H
 #define ISPH_CLI_H
 
+#include <stdio.h>
+
 #include "isph/isph.h"
 
 #define ISPH_VERSION "0.1.0"
@@ -24,6 +26,16 @@ int cli_parse(int argc, char **argv, cli *c);
 /* Print the error record as "isph:FILE:LINE: message"; the exit status it
  * calls for: 2 for a case-file or argument error, 1 otherwise. */
 int cli_report(const isph_error *e);
+
+/* text to f with control characters written as \xNN. */
+void cli_print_escaped(FILE *f, const char *text);
+
+/* isph check FRAME.bin: the state file on its own (isph_state_verify). */
+int cli_check_state(const char *name, isph_error *err);
+
+/* isph check CASE --restart FRAME.bin: the case, and the state as a restart
+ * of it would read it. */
+int cli_check_restart(const cli *c, const isph_params *p, isph_error *err);
 
 /* isph info: the memory plan, models and capacities of the case. */
 int cli_info(const cli *c, const isph_params *p, isph_error *err);

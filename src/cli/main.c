@@ -46,6 +46,17 @@ static int load_case(const cli *c, isph_params *p, isph_error *err) {
   return st ? cli_report(err) : 0;
 }
 
+/* The file starts as a state file does ("ISPHSTAT"): isph check verifies it alone. */
+static int is_state_file(const char *name) {
+  char magic[8];
+  FILE *f = fopen(name, "rb");
+  int yes;
+  if (!f) return 0;
+  yes = fread(magic, 1, 8, f) == 8 && memcmp(magic, "ISPHSTAT", 8) == 0;
+  fclose(f);
+  return yes;
+}
+
 int main(int argc, char **argv) {
   cli c;
   isph_params p;
@@ -61,8 +72,10 @@ int main(int argc, char **argv) {
   rc = cli_parse(argc, argv, &c);
   if (rc) return rc;
   isph_error_clear(&err);
+  if (strcmp(c.command, "check") == 0 && is_state_file(c.case_file)) return cli_check_state(c.case_file, &err);
   rc = load_case(&c, &p, &err);
   if (rc) return rc;
+  if (strcmp(c.command, "check") == 0 && c.restart) return cli_check_restart(&c, &p, &err);
   if (strcmp(c.command, "check") == 0) return printf("%s: ok\n", c.case_file), 0;
   if (strcmp(c.command, "info") == 0) return cli_info(&c, &p, &err);
   return cli_simulate(&c, &p, &err, strcmp(c.command, "fingerprint") == 0);

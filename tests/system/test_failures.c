@@ -85,12 +85,24 @@ static void expect_where(const isph_error *err, long step, int particle) {
   assert_true(rs.failed_written);
 }
 
-/* frame_failed.bin read into a fresh sim of the case has the fingerprint h. */
-static void expect_failed_frame(const char *path, const char *const *sets, int nsets, uint64_t h) {
+/* frame_failed.bin holds the state of fingerprint h; read into a fresh sim
+ * of the case, it gives that state back when it is one a run can continue
+ * from (finite values: readable), and is refused naming the value when not
+ * (a NaN the test put in, which the failing step started from). */
+static void expect_failed_frame(const char *path, const char *const *sets, int nsets, uint64_t h, int readable) {
   fixture g = make(path, sets, nsets, 0);
+  const fake_file *f = fake_port_file("out/frame_failed.bin");
   isph_error err;
-  assert_int_equal(isph_state_read(g.s, "out/frame_failed.bin", &err), ISPH_OK);
-  assert_true(isph_state_fingerprint(g.s) == h);
+  assert_non_null(f);
+  assert_true(isph_state_image_hash(f->data, f->len) == h);
+  if (readable) {
+    assert_int_equal(isph_state_read(g.s, "out/frame_failed.bin", &err), ISPH_OK);
+    assert_true(isph_state_fingerprint(g.s) == h);
+  } else {
+    assert_int_equal(isph_state_read(g.s, "out/frame_failed.bin", &err), ISPH_E_INPUT);
+    printf("  restart refused: %s\n", err.message);
+    expect_text(err.message, "not finite");
+  }
   done(&g);
 }
 
@@ -110,7 +122,7 @@ static void test_nan_pressure(void **state) {
   assert_true(rs.restored);
   assert_int_equal(f.s->step, 5);
   assert_true(isph_state_fingerprint(f.s) == good);
-  expect_failed_frame("cases/hydrostatic.case", NULL, 0, good);
+  expect_failed_frame("cases/hydrostatic.case", NULL, 0, good, 0);
   done(&f);
 }
 
@@ -280,7 +292,7 @@ static void test_cg_no_convergence_then_continue(void **state) {
   expect_text(err.message, "CG did not converge in 1 iterations");
   expect_text(err.message, "largest CG residual");
   assert_true(isph_state_fingerprint(f.s) == at5);
-  expect_failed_frame("cases/dam_break.case", NULL, 0, at5);
+  expect_failed_frame("cases/dam_break.case", NULL, 0, at5, 1);
   /* go on, in the same sim and from the file */
   f.s->prm.cg_max_iterations = g.s->prm.cg_max_iterations;
   f.s->prm.cg_tolerance = g.s->prm.cg_tolerance;
@@ -310,7 +322,11 @@ static void test_without_backup(void **state) {
   assert_int_equal(run_to(&f, 30, &err), ISPH_E_SOLVER);
   assert_false(rs.restored);
   assert_true(isph_state_fingerprint(f.s) != at5); /* shifted, partly solved */
-  expect_failed_frame("cases/dam_break.case", NULL, 0, isph_state_fingerprint(f.s));
+  {
+    const fake_file *ff = fake_port_file("out/frame_failed.bin");
+    assert_non_null(ff);
+    assert_true(isph_state_image_hash(ff->data, ff->len) == isph_state_fingerprint(f.s));
+  }
   expect_text(fake_port_log_text(), "the failing step 6 reached");
   {
     char last[64];

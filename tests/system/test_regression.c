@@ -26,13 +26,15 @@
  * own solve (walls.c); the still tank and the dam break with the energy-bounded,
  * centre-keeping shifts (shift.c); the dam break with the exact projection,
  * its case's setting now (projection.c); the Poiseuille channel with the
- * volume source's time scale dt_flow (its step is bound by the viscosity). */
+ * volume source's time scale dt_flow (its step is bound by the viscosity);
+ * every case with the state image's version 3 (its checksum trailer is not
+ * part of the fingerprint, the version in the header is). */
 #if ISPH_REAL_FLOAT
-static const uint64_t golden[REGRESS_NCASES] = {UINT64_C(0x980c5931f60b01a8), UINT64_C(0x51a11fd2d9e48620),
-                                                UINT64_C(0x06d772d5804c6b47)};
+static const uint64_t golden[REGRESS_NCASES] = {UINT64_C(0x5a96bbccc1416921), UINT64_C(0x74166f1a38a1d79d),
+                                                UINT64_C(0x01a60c7205608956)};
 #else
-static const uint64_t golden[REGRESS_NCASES] = {UINT64_C(0x91c17cb0fe9e9e68), UINT64_C(0x84f944ff9b060ac0),
-                                                UINT64_C(0xe24289dce65049a4)};
+static const uint64_t golden[REGRESS_NCASES] = {UINT64_C(0xa5b12d5a3fc3bc7d), UINT64_C(0xe5d7503464df3e6d),
+                                                UINT64_C(0x2f332d2ed8459895)};
 #endif
 
 static void test_golden(void **state) {

@@ -4,6 +4,7 @@
  * numbering go on; damaged or foreign state files are refused; a frame that
  * fails mid-write never replaces a complete one. Everything goes through the
  * fake port (files in memory). */
+#include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -242,19 +243,28 @@ static isph_status read_variant(isph_sim *s, const unsigned char *img, size_t le
   return st;
 }
 
+/* Replace the little-endian bytes of a double at off. */
+static void put_double(unsigned char *b, size_t off, double v) {
+  uint64_t bits;
+  int k;
+  memcpy(&bits, &v, 8);
+  for (k = 0; k < 8; k++) b[off + k] = (unsigned char)(bits >> (8 * k));
+}
+
+/* Bytes changed in a file: each is refused by its checksum, naming the file. */
 static void test_damaged_states(void **state) {
   isph_sim *h = load("cases/hydrostatic.case", 5), *d = load("cases/dam_break.case", 5);
-  size_t len, off_t_ = 8 + 4 * 5 + 8, off_kind;
+  size_t len, off_t_ = 8 + 4 * 5 + 8, off_x = off_t_ + 8 + sizeof(isph_real) + 8, off_m, off_kind;
   unsigned char *img, *bad;
   isph_error err;
-  double nan_t;
   (void)state;
   fake_port_reset();
   assert_int_equal(tu_run_until(h, 0.003), 0);
   img = image(h, &len);
   bad = malloc(len + 1);
-  /* the image itself reads back to the same fingerprint */
+  /* the image itself reads back to the same fingerprint, its trailer is the fingerprint */
   assert_int_equal(read_variant(h, img, len, &err), ISPH_OK);
+  assert_true(isph_state_image_hash(img, len) == isph_state_fingerprint(h));
   /* another case */
   assert_int_equal(read_variant(d, img, len, &err), ISPH_E_INPUT);
   assert_non_null(strstr(err.message, "particles"));
@@ -273,33 +283,85 @@ static void test_damaged_states(void **state) {
   bad[8] = 99;
   assert_int_equal(read_variant(h, bad, len, &err), ISPH_E_INPUT);
   assert_non_null(strstr(err.message, "version"));
-  /* a NaN time (would never reach time.end) */
-  memcpy(bad, img, len);
-  nan_t = NAN;
+  /* a NaN time, a NaN position, one mass set to -5, a kind, a surface flag,
+   * the checksum itself: each is a checksum mismatch naming the file */
+  off_m = off_x + 6 * (size_t)h->n * sizeof(isph_real);
+  off_kind = off_x + 7 * (size_t)h->n * sizeof(isph_real);
   {
-    uint64_t bits;
-    int b;
-    memcpy(&bits, &nan_t, 8);
-    for (b = 0; b < 8; b++) bad[off_t_ + b] = (unsigned char)(bits >> (8 * b)); /* the image is little-endian */
+    const size_t at[] = {off_t_, off_x + 8 * sizeof(isph_real), off_m + 100 * sizeof(isph_real), off_kind + 5,
+                         off_kind + (size_t)h->n + 5, len - 1};
+    int k;
+    for (k = 0; k < 6; k++) {
+      memcpy(bad, img, len);
+      if (k == 0) put_double(bad, at[k], NAN);
+      else if (k == 1 || k == 2) {
+        isph_real v = k == 1 ? (isph_real)NAN : ISPH_R(-5.0);
+        memcpy(bad + at[k], &v, sizeof v); /* the image is little-endian, as the host */
+      } else bad[at[k]] ^= 3;
+      assert_int_equal(read_variant(h, bad, len, &err), ISPH_E_INPUT);
+      assert_non_null(strstr(err.message, "checksum mismatch"));
+      assert_string_equal(err.file, "variant.bin");
+    }
   }
-  assert_int_equal(read_variant(h, bad, len, &err), ISPH_E_INPUT);
-  assert_non_null(strstr(err.message, "not finite"));
-  /* a kind that is not the case's, a surface flag that is not 0/1 */
-  off_kind = len - (size_t)4 * h->n_fluid * sizeof(isph_real) - 2 * (size_t)h->n;
-  memcpy(bad, img, len);
-  bad[off_kind + h->n - 1] ^= 3;
-  assert_int_equal(read_variant(h, bad, len, &err), ISPH_E_INPUT);
-  assert_non_null(strstr(err.message, "kind"));
-  memcpy(bad, img, len);
-  bad[off_kind + h->n] = 7;
-  assert_int_equal(read_variant(h, bad, len, &err), ISPH_E_INPUT);
-  assert_non_null(strstr(err.message, "surface"));
-  /* a missing file */
+  /* a missing file: the reason */
   assert_int_equal(isph_state_read(h, "no_such.bin", &err), ISPH_E_INPUT);
+  assert_non_null(strstr(err.message, "No such file"));
   free(bad);
   free(img);
   tu_sim_free(h);
   tu_sim_free(d);
+}
+
+/* A state whose checksum is right but whose values no run can continue
+ * from (written so by a program, or frame_failed.bin of a run without a copy
+ * of the last good state): refused by the validation, naming the particle
+ * and the value; isph_state_verify, without the case, finds what it can. */
+static void test_invalid_values(void **state) {
+  static const char *const want[] = {"mass -5 is not positive", "x nan is not finite",
+                                     "outside the domain", "density 0 is not positive",
+                                     "pressure inf is not finite", "surface flag", "kind"};
+  isph_sim *h = load("cases/hydrostatic.case", 5);
+  size_t bytes = isph_state_snapshot_bytes(h);
+  void *good = tu_alloc(bytes);
+  isph_error err;
+  isph_state_info info;
+  int k;
+  (void)state;
+  fake_port_reset();
+  assert_int_equal(tu_run_until(h, 0.003), 0);
+  isph_state_snapshot(h, good);
+  assert_int_equal(isph_state_write(h, "good.bin", &err), ISPH_OK);
+  assert_int_equal(isph_state_verify("good.bin", &info, &err), ISPH_OK);
+  assert_int_equal(info.n, h->n);
+  assert_int_equal(info.n_fluid, h->n_fluid);
+  assert_int_equal(info.step, h->step);
+  assert_true(info.t == h->t);
+  assert_true(info.checksum == isph_state_fingerprint(h));
+  assert_int_equal(info.bytes, isph_state_bytes(h));
+  for (k = 0; k < 7; k++) {
+    switch (k) {
+    case 0: h->m[100] = -5; break;
+    case 1: h->x[7] = (isph_real)NAN; break;
+    case 2: h->y[9] = h->prm.domain[3] + 1; break;
+    case 3: h->rho[h->n - 1] = 0; break;
+    case 4: h->p[3] = (isph_real)INFINITY; break;
+    case 5: h->surface[11] = 2; break;
+    default: h->kind[0] = ISPH_KIND_WALL; break;
+    }
+    assert_int_equal(isph_state_write(h, "bad.bin", &err), ISPH_OK);
+    isph_state_restore(h, good);
+    if (k == 6) h->kind[0] = ISPH_KIND_FLUID;
+    assert_int_equal(isph_state_read(h, "bad.bin", &err), ISPH_E_INPUT);
+    printf("  refused: %s\n", err.message);
+    if (!strstr(err.message, want[k])) fail_msg("'%s' lacks '%s'", err.message, want[k]);
+    assert_string_equal(err.file, "bad.bin");
+    /* alone, without the case: all but the domain */
+    if (k == 2) assert_int_equal(isph_state_verify("bad.bin", &info, &err), ISPH_OK);
+    else assert_int_equal(isph_state_verify("bad.bin", &info, &err), ISPH_E_INPUT);
+    isph_state_restore(h, good);
+  }
+  tu_free(good);
+  tu_sim_free(h);
 }
 
 /* The snapshot: restore gives back the fingerprint taken, after steps. */
@@ -388,6 +450,7 @@ int main(void) {
       cmocka_unit_test(test_split_hydrostatic),     cmocka_unit_test(test_split_dam_break),
       cmocka_unit_test(test_split_porous),
       cmocka_unit_test(test_restart_over_longer_run), cmocka_unit_test(test_damaged_states),
+      cmocka_unit_test(test_invalid_values),
       cmocka_unit_test(test_index_names_written_files),
       cmocka_unit_test(test_snapshot_round_trip),   cmocka_unit_test(test_atomic_frames),
   };
