@@ -59,6 +59,7 @@ const char *isph_status_name(isph_status code) {
   case ISPH_E_DT: return "time step";
   case ISPH_E_IO: return "output";
   case ISPH_E_ARG: return "argument";
+  case ISPH_E_LOCKED: return "locked";
   default: return "unknown";
   }
 }

@@ -22,6 +22,14 @@ void isph_run_image_size(const isph_params *p, int *width, int *height) {
   else *height = (int)rows;
 }
 
+long isph_frames_number(const char *file) {
+  long k = 0;
+  int d = 0;
+  if (strncmp(file, "frame_", 6) != 0) return -1;
+  for (file += 6; *file >= '0' && *file <= '9' && d < 9; file++, d++) k = 10 * k + (*file - '0');
+  return d > 0 && *file == '.' ? k : -1;
+}
+
 isph_status isph_frames_list(isph_run_state *rs, double t, const char *file, isph_error *err) {
   if (rs->nframes >= ISPH_MAX_FRAMES)
     return isph_error_set(err, ISPH_E_CAPACITY,
@@ -78,8 +86,9 @@ static isph_status index_body(isph_writer *w, isph_sim *s, const void *ctx, isph
   (void)s;
   (void)err;
   isph_writer_printf(w, "frame,t,file\n");
-  for (k = 0; k < rs->nframes; k++) {
-    isph_writer_printf(w, "%d,", k);
+  for (k = 0; k < rs->nframes; k++) { /* the frame column is the file's number: frame_NNNNNN */
+    long number = isph_frames_number(rs->frame_file[k]);
+    isph_writer_printf(w, "%ld,", number >= 0 ? number : (long)k);
     isph_writer_real(w, rs->frame_t[k]);
     isph_writer_printf(w, ",%s\n", rs->frame_file[k]);
   }
@@ -114,17 +123,20 @@ static isph_status state_body(isph_writer *w, isph_sim *s, const void *ctx, isph
   return ISPH_OK;
 }
 
-isph_status isph_frames_write_index(isph_sim *s, const isph_run_options *o, const isph_run_state *rs,
+isph_status isph_frames_write_index(isph_sim *s, const isph_run_options *o, const isph_run_state *rs, int adding,
                                     isph_error *err) {
-  char name[ISPH_RUN_PATH_MAX];
-  isph_status st;
+  char csv[ISPH_RUN_PATH_MAX], pvd[ISPH_RUN_PATH_MAX];
+  int vtk = (o->formats & ISPH_OUT_VTK) != 0;
+  isph_status st = ISPH_OK;
   if (!o->formats) return ISPH_OK;
-  isph_outfile_path(name, o, "frames.csv");
-  st = isph_outfile_atomic(name, index_body, s, rs, err);
-  if (!st && (o->formats & ISPH_OUT_VTK)) {
-    isph_outfile_path(name, o, "frames.pvd");
-    st = isph_outfile_atomic(name, pvd_body, s, rs, err);
-  }
+  isph_outfile_path(csv, o, "frames.csv");
+  isph_outfile_path(pvd, o, "frames.pvd");
+  /* frames.pvd lists every frame frames.csv lists at every moment: it takes a
+   * new frame first and lets a dropped one go last (frames.csv is what a
+   * restart reads back) */
+  if (vtk && adding) st = isph_outfile_atomic(pvd, pvd_body, s, rs, err);
+  if (!st) st = isph_outfile_atomic(csv, index_body, s, rs, err);
+  if (!st && vtk && !adding) st = isph_outfile_atomic(pvd, pvd_body, s, rs, err);
   return st;
 }
 
@@ -152,7 +164,7 @@ isph_status isph_frames_write(isph_sim *s, const isph_run_options *o, isph_run_s
                       : o->formats & ISPH_OUT_PNG ? "png"
                                                   : "bin");
   st = isph_frames_list(rs, s->t, file, err);
-  if (!st) st = isph_frames_write_index(s, o, rs, err);
+  if (!st) st = isph_frames_write_index(s, o, rs, 1, err);
   if (!st) {
     isph_outfile_format(rs->last_frame, sizeof rs->last_frame, "%s", stem);
     rs->last_t = s->t;

@@ -10,6 +10,7 @@
 #include "failure.h"
 #include "frames.h"
 #include "isph/state.h"
+#include "lock.h"
 #include "outfile.h"
 #include "physics.h"
 #include "port.h"
@@ -40,15 +41,42 @@ static double first_due(const isph_sim *s) {
 
 /* ---- before the first step -------------------------------------------------------- */
 
+/* The output folder's name fits the file names built on it. */
+static isph_status check_dir(const isph_run_options *o, isph_error *err) {
+  size_t dir = o->dir ? strlen(o->dir) : 0;
+  if (dir > ISPH_RUN_DIR_MAX)
+    return isph_error_set(err, ISPH_E_CAPACITY,
+                          "output folder name of %lu bytes is longer than the %d bytes allowed "
+                          "(ISPH_RUN_DIR_MAX: ISPH_RUN_PATH_MAX=%d less 32 for the file names): use a shorter path",
+                          (unsigned long)dir, ISPH_RUN_DIR_MAX, ISPH_RUN_PATH_MAX);
+  return ISPH_OK;
+}
+
+/* A restart from a state the run has passed already is a mistake, not a
+ * run of no steps. */
+static isph_status check_restart(const isph_sim *s, const isph_run_options *o, isph_error *err) {
+  const isph_params *p = &s->prm;
+  if (!o->restart) return ISPH_OK;
+  if (p->max_steps > 0 && s->step > p->max_steps)
+    return isph_error_set(err, ISPH_E_INPUT,
+                          "the state read back is at step %ld, past time.max_steps = %ld (--steps): nothing to run "
+                          "(raise --steps)",
+                          s->step, (long)p->max_steps);
+  if (s->t - (double)p->t_end > ISPH_TIME_TOL * (double)p->t_end)
+    return isph_error_set(err, ISPH_E_INPUT,
+                          "the state read back is at t = %.9g s (step %ld), past time.end = %.9g s (--until): "
+                          "nothing to run (raise --until)",
+                          s->t, s->step, (double)p->t_end);
+  if (isph_sim_finished(s))
+    isph_outfile_log(ISPH_LOG_WARN, "isph: the state read back (step %ld, t = %.9g s) is at the run's end already: "
+                                    "nothing to run",
+                     s->step, s->t);
+  return ISPH_OK;
+}
+
 static isph_status check_options(const isph_sim *s, const isph_run_options *o, const isph_run_state *rs,
                                  isph_error *err) {
-  size_t dir = o->dir ? strlen(o->dir) : 0;
   int w, h;
-  if (dir + 32 > ISPH_RUN_PATH_MAX)
-    return isph_error_set(err, ISPH_E_CAPACITY,
-                          "output folder name of %lu bytes is longer than the %d bytes file names may use "
-                          "(ISPH_RUN_PATH_MAX=%d less 32 for the file name): use a shorter path",
-                          (unsigned long)dir, ISPH_RUN_PATH_MAX - 32, ISPH_RUN_PATH_MAX);
   isph_run_image_size(&s->prm, &w, &h);
   if ((o->formats & ISPH_OUT_PNG) && (!o->image || o->image_bytes < (unsigned long)w * (unsigned long)h * 3))
     return isph_error_set(err, ISPH_E_CAPACITY,
@@ -71,6 +99,7 @@ static isph_status check_options(const isph_sim *s, const isph_run_options *o, c
 
 static void reset_state(isph_run_state *rs, const isph_sim *s) {
   rs->nframes = 0;
+  rs->ndropped = 0;
   rs->next_frame = default_next_frame(s);
   rs->last_frame[0] = '\0';
   rs->last_t = 0;
@@ -81,27 +110,29 @@ static void reset_state(isph_run_state *rs, const isph_sim *s) {
   rs->restored = 0;
 }
 
-/* Before the first step: options, the index (continued on a restart), the
- * series, and the frame of the start unless the index has it already. */
+/* Before the first step: the index read back (continued on a restart; a new
+ * run notes the frames an earlier run listed), the options, the frames of
+ * the earlier run the index no longer keeps taken away (once the index on
+ * disk has stopped listing them), the series, and the frame of the start
+ * unless the index has it already. */
 static isph_status begin(isph_sim *s, const isph_run_options *o, isph_run_state *rs, isph_writer *series,
                          char *series_name, isph_error *err) {
-  isph_status st;
+  isph_status st = ISPH_OK;
   reset_state(rs, s);
-  if (o->restart) {
-    st = isph_restart_index(s, o, rs, err);
-    if (st) return st;
+  if (o->restart) st = isph_restart_index(s, o, rs, err);
+  else if (o->formats) isph_restart_old_frames(o, rs);
+  if (!st) st = check_options(s, o, rs, err);
+  if (!st && o->formats && rs->ndropped > 0) {
+    st = isph_frames_write_index(s, o, rs, 0, err);
+    if (!st) isph_restart_remove_dropped(o, rs);
   }
-  st = check_options(s, o, rs, err);
-  if (st) return st;
-  if (o->series) {
-    st = isph_series_open(s, o, series, series_name, err);
-    if (st) return st;
-  }
-  if (isph_restart_has_start(s, rs))
-    st = isph_frames_write_index(s, o, rs, err); /* the start is on disk: drop the rows after it */
-  else
+  if (!st && o->series) st = isph_series_open(s, o, series, series_name, err);
+  if (!st && o->series) st = isph_writer_sync(series, err); /* the header, or the rows up to the state */
+  if (!st && isph_restart_has_start(s, rs))
+    st = isph_frames_write_index(s, o, rs, 0, err); /* the start is on disk */
+  else if (!st)
     st = isph_frames_next(s, o, rs, err);
-  if (st && o->series) isph_writer_close(series, NULL);
+  if (st && o->series && series->sink.handle) isph_writer_close(series, NULL);
   return st;
 }
 
@@ -147,20 +178,20 @@ static isph_status advance(isph_sim *s, const isph_run_options *o, isph_run_stat
     }
   }
   if (frame_due(s, next_out) || isph_sim_finished(s)) {
-    st = isph_frames_next(s, o, rs, err);
+    /* series.csv on the medium up to this step before the index lists the frame */
+    if (o->series) st = isph_writer_sync(series, err);
+    if (!st) st = isph_frames_next(s, o, rs, err);
     if (st) return isph_failure_output(s, o, rs, st);
   }
   return ISPH_OK;
 }
 
-isph_status isph_run(isph_sim *s, const isph_run_options *o, isph_run_state *rs, isph_error *err) {
+/* The run, once the folder is locked. */
+static isph_status run_locked(isph_sim *s, const isph_run_options *o, isph_run_state *rs, isph_error *err) {
   char series_name[ISPH_RUN_PATH_MAX]; /* the writer keeps a pointer to it */
   isph_writer series;
   isph_status st;
-  double t0, wall0 = isph_port_clock(), last_log = wall0, next_out;
-  if (!s || !o || !rs) return isph_error_set(err, ISPH_E_ARG, "isph_run: NULL simulation, options or run state");
-  t0 = s->t;
-  next_out = first_due(s);
+  double t0 = s->t, wall0 = isph_port_clock(), last_log = wall0, next_out = first_due(s);
   memset(&series, 0, sizeof series);
   st = begin(s, o, rs, &series, series_name, err);
   if (st == ISPH_E_IO) return isph_failure_output(s, o, rs, st);
@@ -177,5 +208,18 @@ isph_status isph_run(isph_sim *s, const isph_run_options *o, isph_run_state *rs,
     isph_status sc = isph_writer_close(&series, st ? NULL : err);
     if (!st && sc) st = isph_failure_output(s, o, rs, sc);
   }
+  return st;
+}
+
+isph_status isph_run(isph_sim *s, const isph_run_options *o, isph_run_state *rs, isph_error *err) {
+  char lock[ISPH_RUN_PATH_MAX];
+  isph_status st;
+  if (!s || !o || !rs) return isph_error_set(err, ISPH_E_ARG, "isph_run: NULL simulation, options or run state");
+  st = check_dir(o, err);
+  if (!st) st = check_restart(s, o, err);
+  if (!st) st = isph_lock_take(o, lock, err);
+  if (st) return st;
+  st = run_locked(s, o, rs, err);
+  isph_lock_release(lock);
   return st;
 }

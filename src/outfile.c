@@ -33,10 +33,11 @@ isph_status isph_outfile_atomic(const char *final, isph_outfile_body body, isph_
   st = isph_writer_open(&w, tmp, err);
   if (st) return st;
   st = body(&w, s, ctx, err);
+  if (!st) st = isph_writer_sync(&w, err); /* on the medium before it takes the final name */
   st2 = isph_writer_close(&w, st ? NULL : err);
-  if (st) return st;
-  if (st2) return st2;
-  if (isph_port_rename(tmp, final) != 0)
-    return isph_error_set(err, ISPH_E_IO, "cannot rename %s to %s", tmp, final);
-  return ISPH_OK;
+  if (!st && st2) st = st2;
+  if (!st && isph_port_rename(tmp, final) != 0)
+    st = isph_error_set(err, ISPH_E_IO, "cannot rename %s to %s: %s", tmp, final, isph_port_error_text());
+  if (st) isph_port_remove(tmp); /* a full disk leaves no NAME.tmp behind */
+  return st;
 }

@@ -21,9 +21,10 @@ void isph_outfile_log(int level, const char *fmt, ...);
 /* What goes into a file: written through w; write failures stick in w. */
 typedef isph_status (*isph_outfile_body)(isph_writer *w, isph_sim *s, const void *ctx, isph_error *err);
 
-/* The file `final`, written by body as final.tmp, then renamed into place: a
- * crash mid-write never leaves a truncated file under the final name.
- * ISPH_E_IO naming the file when it cannot be written or renamed. */
+/* The file `final`, written by body as final.tmp, synced to the medium, then
+ * renamed into place: a crash mid-write never leaves a truncated file under
+ * the final name. ISPH_E_IO naming the file when it cannot be written or
+ * renamed; final.tmp is removed then. */
 isph_status isph_outfile_atomic(const char *final, isph_outfile_body body, isph_sim *s, const void *ctx,
                                 isph_error *err);
 

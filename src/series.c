@@ -97,18 +97,16 @@ isph_status isph_series_row(isph_writer *w, const isph_sim *s, isph_error *err) 
 
 isph_status isph_series_open(const isph_sim *s, const isph_run_options *o, isph_writer *w, char *name,
                              isph_error *err) {
-  char prev[ISPH_RUN_PATH_MAX + 8];
-  int old = 0;
+  int found = 0;
   isph_status st;
   isph_outfile_path(name, o, "series.csv");
   if (o->restart) {
-    st = isph_restart_set_aside(name, prev, &old, err);
+    st = isph_restart_cut_series(s, name, series_header, &found, err);
     if (st) return st;
   }
+  if (found) return isph_writer_append(w, name, err); /* cut back to the state: the rows go on */
   st = isph_writer_open(w, name, err);
-  if (st) return st;
-  st = series_header(w, s, err);
-  if (!st && old) st = isph_restart_copy_series(s, prev, w, err);
+  if (!st) st = series_header(w, s, err);
   if (st) isph_writer_close(w, NULL);
   return st;
 }

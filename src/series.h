@@ -7,9 +7,11 @@
 #include "writer.h"
 
 /* Open series.csv in the output folder and write its header; on a restart
- * (o->restart) the old file is kept as series.csv.prev and its rows up to
- * the state's step are copied first (restart.c). name (ISPH_RUN_PATH_MAX
- * bytes) receives the file name and must live as long as w. */
+ * (o->restart) the file there is cut back to the state's step instead (the
+ * rows after it go to series.csv.prev: isph_restart_cut_series) and opened
+ * at its end. name (ISPH_RUN_PATH_MAX bytes) receives the file name and must
+ * live as long as w. The run syncs it (isph_writer_sync) before every frame
+ * it lists, so series.csv always reaches the last frame of the index. */
 isph_status isph_series_open(const isph_sim *s, const isph_run_options *o, isph_writer *w, char *name,
                              isph_error *err);
 

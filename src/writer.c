@@ -18,20 +18,29 @@ static void flush(isph_writer *w) {
   w->len = 0;
 }
 
-isph_status isph_writer_open(isph_writer *w, const char *name, isph_error *err) {
+static isph_status open_sink(isph_writer *w, const char *name, int append, isph_error *err) {
   w->name = name ? name : "(unnamed)";
   w->len = 0;
   w->failed = 0;
   w->total = 0;
-  if (!name || isph_port_sink_open(&w->sink, name) != 0) {
+  if (!name || (append ? isph_port_sink_append(&w->sink, name) : isph_port_sink_open(&w->sink, name)) != 0) {
+    const char *why = name ? isph_port_error_text() : "";
     w->sink.handle = NULL;
     w->failed = WF_OPEN;
     return isph_error_set(err, ISPH_E_IO,
-                          "cannot open output '%s' for writing (does its directory exist and is "
+                          "cannot open output '%s' for writing%s%s (does its directory exist and is "
                           "it writable?)",
-                          w->name);
+                          w->name, why[0] ? ": " : "", why);
   }
   return ISPH_OK;
+}
+
+isph_status isph_writer_open(isph_writer *w, const char *name, isph_error *err) {
+  return open_sink(w, name, 0, err);
+}
+
+isph_status isph_writer_append(isph_writer *w, const char *name, isph_error *err) {
+  return open_sink(w, name, 1, err);
 }
 
 void isph_writer_bytes(isph_writer *w, const void *bytes, size_t n) {
@@ -117,6 +126,13 @@ static isph_status report(isph_writer *w, isph_error *err) {
                           "full, quota, or the device went away?)",
                           w->name, w->total);
   }
+}
+
+isph_status isph_writer_sync(isph_writer *w, isph_error *err) {
+  flush(w);
+  if (!w->failed && w->sink.handle && isph_port_sink_sync(&w->sink) != 0) w->failed = WF_WRITE;
+  if (w->failed) return report(w, err);
+  return ISPH_OK;
 }
 
 isph_status isph_writer_close(isph_writer *w, isph_error *err) {

@@ -21,12 +21,19 @@ typedef struct isph_writer {
   unsigned char buf[ISPH_WRITER_BUF];
 } isph_writer;
 
-/* Open the named sink. ISPH_E_IO with the name on failure. */
+/* Open the named sink. ISPH_E_IO with the name (and the port's reason) on
+ * failure. */
 isph_status isph_writer_open(isph_writer *w, const char *name, isph_error *err);
+/* Open the named sink at its end (created when missing). */
+isph_status isph_writer_append(isph_writer *w, const char *name, isph_error *err);
 void isph_writer_bytes(isph_writer *w, const void *bytes, size_t n);
 void isph_writer_printf(isph_writer *w, const char *fmt, ...);
 /* A real printed round-trip exact ("%.17g" for double, "%.9g" for float). */
 void isph_writer_real(isph_writer *w, double v);
+/* Hand the buffered bytes to the sink and have the port put them on the
+ * medium (isph_port_sink_sync): what was written survives a kill from here
+ * on. ISPH_E_IO naming the sink when that or an earlier write failed. */
+isph_status isph_writer_sync(isph_writer *w, isph_error *err);
 /* Flush and close; ISPH_E_IO naming the sink if any write or the close failed. */
 isph_status isph_writer_close(isph_writer *w, isph_error *err);
 

@@ -13,6 +13,10 @@
 #define ISPH_OUT_VTK 4
 #define ISPH_OUT_PNG 8
 
+/* The longest output folder name, in bytes: ISPH_RUN_PATH_MAX less room for
+ * '/', the longest file name a run writes and the NUL. */
+#define ISPH_RUN_DIR_MAX (ISPH_RUN_PATH_MAX - 32)
+
 typedef struct isph_run_options {
   const char *dir;      /* output folder ("" or NULL for the current one); must exist */
   int formats;          /* ISPH_OUT_* bits */
@@ -22,9 +26,10 @@ typedef struct isph_run_options {
                          * must hold width x height x 3 bytes (isph_run_image_size), else ISPH_E_CAPACITY */
   unsigned long image_bytes;
   /* s holds a state read from a frame (isph_state_read): continue what dir holds of the run that wrote
-   * it: frames.csv / frames.pvd keep their rows up to the state's time and the frame numbering goes on
-   * after them; series.csv keeps its rows up to the state's step (the old file is kept as
-   * series.csv.prev). With no index in dir the run starts one. */
+   * it: frames.csv / frames.pvd keep their rows up to the state's time (the files of the later frames
+   * are removed) and the frame numbering goes on after them; series.csv is cut back to the state's
+   * step, the rows cut going to series.csv.prev, with a notice on the log. With no index in dir the run
+   * starts one. A state past time.end (or time.max_steps) is refused (ISPH_E_INPUT). */
   int restart;
   /* Snapshot buffer for the last good state (isph_state_snapshot_bytes(s) bytes, any alignment), or
    * NULL: see isph/run.h. Copied into at the start of every step (one memcpy). */
@@ -48,6 +53,10 @@ typedef struct isph_run_state {
   int bad_particle;   /* the particle named in the message, -1 when none is to blame */
   int failed_written; /* frame_failed.bin was written */
   int restored;       /* s was put back to the start of the failing step (o->backup) */
+  /* frames an earlier run in the folder listed that this run's index does not keep (all of them for a
+   * new run, those after the state for a restart): their numbers; the run removed their files */
+  int ndropped;
+  int dropped[ISPH_MAX_FRAMES];
 } isph_run_state;
 
 /* Image size of the PNG snapshot for the case (height follows the domain,

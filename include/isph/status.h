@@ -17,6 +17,7 @@ typedef int isph_status;
 #define ISPH_E_DT (-6)       /* time step fell below its floor */
 #define ISPH_E_IO (-7)       /* a byte sink failed (full disk, no directory) */
 #define ISPH_E_ARG (-8)      /* a function was called with invalid arguments */
+#define ISPH_E_LOCKED (-9)   /* the output folder is in use by another run (its lock) */
 
 typedef struct isph_error {
   isph_status code;

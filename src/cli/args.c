@@ -35,7 +35,10 @@ const char cli_usage[] =
     "series.csv (one row per step). Progress and errors go to stderr.\n"
     "A failed run writes the last good state as frame_failed.bin (.csv) and the\n"
     "offending particle with its neighbours as frame_failed_particles.vtp.\n"
-    "Exit status: 0 ok, 1 the run failed, 2 usage or case-file error.\n";
+    "DIR/isph.lock holds the process id of the run writing there: a second run into DIR\n"
+    "is refused; a lock left by a run that was killed is taken over.\n"
+    "Exit status: 0 ok, 1 the run failed, 2 usage, case-file or state-file error,\n"
+    "or DIR in use by another run.\n";
 
 static int usage_error(const char *msg, const char *arg) {
   fprintf(stderr, "isph: %s%s%s\nTry 'isph --help'.\n", msg, arg ? " " : "", arg ? arg : "");
@@ -125,5 +128,5 @@ int cli_report(const isph_error *e) {
   if (e->file[0] && e->line > 0) fprintf(stderr, "isph:%s:%d: %s\n", e->file, e->line, e->message);
   else if (e->file[0]) fprintf(stderr, "isph:%s: %s\n", e->file, e->message);
   else fprintf(stderr, "isph: %s\n", e->message);
-  return e->code == ISPH_E_INPUT || e->code == ISPH_E_ARG ? 2 : 1;
+  return e->code == ISPH_E_INPUT || e->code == ISPH_E_ARG || e->code == ISPH_E_LOCKED ? 2 : 1;
 }

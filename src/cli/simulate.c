@@ -37,7 +37,7 @@ static void default_dir(const char *case_file, char *out, size_t n) {
 static int run(const cli *c, isph_sim *sim, isph_run_options *o, isph_error *err, int fingerprint) {
   static isph_run_state rs; /* large: not on the stack */
   isph_view v;
-  if (isph_run(sim, o, &rs, err) != ISPH_OK) return cli_report(err) == 2 ? 2 : 1;
+  if (isph_run(sim, o, &rs, err) != ISPH_OK) return cli_report(err);
   isph_sim_view(sim, &v);
   if (fingerprint)
     printf("%016llx step %ld t %.17g\n", (unsigned long long)isph_state_fingerprint(sim), v.step, v.t);

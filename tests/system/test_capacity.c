@@ -374,9 +374,10 @@ static void test_open_fails(void **state) {
   fake_port_fail_open(1);
   assert_int_equal(isph_run(r.s, &r.o, &rs, &err), ISPH_E_IO);
   printf("  %s\n", err.message);
-  expect_text(err.message, "cannot open output 'small/series.csv");
-  expect_text(fake_port_log_text(), "could not write");
+  /* the folder's lock is the first file: it names it, with the port's reason */
+  expect_text(err.message, "cannot create the output folder's lock 'small/isph.lock': fake: opens fail");
   assert_int_equal(r.s->step, 0);
+  assert_null(fake_port_file("small/series.csv"));
   fake_port_reset();
   tu_sim_free(r.s);
 }

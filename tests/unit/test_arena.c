@@ -445,14 +445,14 @@ static void test_error_null_record(void **state) {
 static void test_status_names(void **state) {
   static const isph_status codes[] = {ISPH_OK,     ISPH_E_CAPACITY, ISPH_E_INPUT, ISPH_E_NUMERIC,
                                       ISPH_E_SOLVER, ISPH_E_DOMAIN, ISPH_E_DT,    ISPH_E_IO,
-                                      ISPH_E_ARG};
+                                      ISPH_E_ARG,  ISPH_E_LOCKED};
   enum { N = sizeof codes / sizeof codes[0] };
   const char *unknown = isph_status_name(-1000);
   int i, j;
   (void)state;
   assert_non_null(unknown);
   assert_string_equal(isph_status_name(1), unknown);
-  assert_string_equal(isph_status_name(ISPH_E_ARG - 1), unknown);
+  assert_string_equal(isph_status_name(ISPH_E_LOCKED - 1), unknown);
   assert_string_equal(isph_status_name(ISPH_E_CAPACITY), "capacity"); /* as status.h documents */
   for (i = 0; i < N; i++) {
     const char *name = isph_status_name(codes[i]);
