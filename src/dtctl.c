@@ -5,7 +5,9 @@
  *                              and the diffusivity of C likewise)
  *   force_factor sqrt(h / max|a|)   (Monaghan 1992)
  *   pressure_factor h / sqrt(max|P| / rho)
- *   time.dt_max, and what is left to time.end.
+ *   time.dt_max,
+ * shortened to land in equal steps on the next output time or time.end,
+ * whichever comes first.
  * The limits that differ between particles are taken per particle
  * (isph_dt_limit), and the limits every particle shares once
  * (isph_dt_shared_limit): the controller takes the smallest of all, and the
@@ -24,7 +26,9 @@
  * viscosity makes dt small. */
 #include "physics.h"
 
-#define TAPER_STEPS 32
+/* The landing point is reached in equal steps when fewer than this many of
+ * the limit are left (n = ceil(left / dt) stays an int, exact in float). */
+#define TAPER_STEPS 1000000
 
 /* |g + f|^2: the acceleration every fluid particle has at rest. */
 static isph_real gravity2(const isph_params *p) {
@@ -105,24 +109,35 @@ static isph_status too_small(const isph_sim *s, isph_real dt, isph_error *err) {
                         (double)isph_sqrt(amax2));
 }
 
-isph_status isph_dt_next(isph_sim *s, isph_real *dt_out, isph_error *err) {
+isph_status isph_dt_next(isph_sim *s, isph_real *dt_out, double *land, isph_error *err) {
   const isph_params *p = &s->prm;
   isph_real dt = isph_dt_shared_limit(s), left;
+  double target = isph_sim_next_landing(s);
   int i;
   for (i = 0; i < s->n_fluid; i++) {
     isph_real lim = isph_dt_limit(s, i);
     if (lim < dt) dt = lim;
   }
-  left = (isph_real)(p->t_end - s->t);
-  /* reach time.end in equal steps, tapered over the last TAPER_STEPS: the
-   * PPE's divergence and volume sources are divided by dt, so a sudden short
-   * step kicks the particles (a still tank showed 5e-4 m/s on a last step of
-   * half the size, against 3e-5 m/s before it; 1.6e-4 m/s with a taper over 8
-   * steps, which changes dt by up to 1/8; 5.6e-5 m/s over 32, 1/32) */
+  *land = -1;
+  left = (isph_real)(target - s->t);
+  /* reach the next output time (or time.end) in n = ceil(left / dt) equal
+   * steps: the PPE's divergence and volume sources are divided by dt, so a
+   * sudden short step kicks the particles (a still tank showed 5e-4 m/s on a
+   * last step of half the size, against 3e-5 m/s before it; 1.6e-4 m/s with a
+   * taper over the last 8 steps, which changes dt by up to 1/8; 5.6e-5 m/s
+   * over 32). Taken over the whole interval, the step is shortened by at most
+   * 1/n of it and, under a steady limit, is the same for every step of the
+   * interval: cases/hydrostatic.case settled for 0.5 s keeps 8.6e-7 m/s over
+   * 1-2 s landing on every output time (8.3e-7 landing on time.end only;
+   * 3.8e-5 with the 32-step taper before every output time). The landing
+   * point depends on the output times and time.end only, so a run that stops
+   * at an output time and one that goes on take the same steps to it
+   * (isph_sim_next_landing). */
   if (left > 0 && left < TAPER_STEPS * dt) {
     isph_real n = (isph_real)(int)(left / dt);
     if (n * dt < left) n += 1;
     dt = left / n;
+    if (n == 1) *land = target; /* this step ends on it: step.c puts t there exactly */
   }
   if (!(dt >= p->dt_min)) return too_small(s, dt, err);
   s->dt_flow = flow_step(s);

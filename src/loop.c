@@ -24,19 +24,12 @@ static int default_next_frame(const isph_sim *s) {
   return k >= 0 && k < 1e7 ? (int)k : 0;
 }
 
+/* A frame is due after a step that reached the output time next_out (the
+ * steps land on it: dtctl.c); next_out moves on to the next one. */
 static int frame_due(const isph_sim *s, double *next_out) {
-  if (s->prm.output_every <= 0 || !isph_sim_reached(s, *next_out)) return 0;
-  while (isph_sim_reached(s, *next_out)) *next_out += s->prm.output_every;
+  if (*next_out < 0 || !isph_sim_output_reached(s, *next_out)) return 0;
+  *next_out = isph_sim_next_output(s);
   return 1;
-}
-
-/* The first frame time after t on the schedule every, 2 every, ... built by
- * the same additions as an uninterrupted run, so a restart keeps its frames. */
-static double first_due(const isph_sim *s) {
-  double next = s->prm.output_every;
-  if (s->prm.output_every <= 0) return s->prm.t_end;
-  while (isph_sim_reached(s, next)) next += s->prm.output_every;
-  return next;
 }
 
 /* ---- before the first step -------------------------------------------------------- */
@@ -191,7 +184,7 @@ static isph_status run_locked(isph_sim *s, const isph_run_options *o, isph_run_s
   char series_name[ISPH_RUN_PATH_MAX]; /* the writer keeps a pointer to it */
   isph_writer series;
   isph_status st;
-  double t0 = s->t, wall0 = isph_port_clock(), last_log = wall0, next_out = first_due(s);
+  double t0 = s->t, wall0 = isph_port_clock(), last_log = wall0, next_out = isph_sim_next_output(s);
   memset(&series, 0, sizeof series);
   st = begin(s, o, rs, &series, series_name, err);
   if (st == ISPH_E_IO) return isph_failure_output(s, o, rs, st);

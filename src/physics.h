@@ -70,9 +70,11 @@ void isph_pgrad_correct_and_move(isph_sim *s, isph_real dt);
 void isph_pgrad_accel(const isph_sim *s, isph_real dt, isph_real *ax, isph_real *ay);
 
 /* src/dtctl.c: the next time step, the smallest of isph_dt_shared_limit and
- * every fluid particle's isph_dt_limit, tapered to land on time.end.
+ * every fluid particle's isph_dt_limit, shortened to land in equal steps on
+ * the next output time or time.end (isph_sim_next_landing): *land is that
+ * time when the step ends on it (step.c then sets t to it exactly), else -1.
  * ISPH_E_DT when it falls below time.dt_min. */
-isph_status isph_dt_next(isph_sim *s, isph_real *dt, isph_error *err);
+isph_status isph_dt_next(isph_sim *s, isph_real *dt, double *land, isph_error *err);
 /* src/dtctl.c: the limits every particle shares: time.dt_max, the viscous
  * visc_factor h^2 / nu, the diffusive visc_factor h^2 / Gamma (two-fluid
  * scenes), the force limit of |g + f|. */

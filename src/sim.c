@@ -13,8 +13,26 @@ const char *isph_kind_name(int kind) {
   return kind == ISPH_KIND_FLUID ? "fluid" : kind == ISPH_KIND_WALL ? "wall" : "inner wall";
 }
 
-int isph_sim_reached(const isph_sim *s, double when) {
-  return s->t >= when || when - s->t < ISPH_TIME_TOL * (double)s->prm.t_end;
+int isph_sim_reached(const isph_sim *s, double when) { return s->t >= when || when - s->t < ISPH_TIME_TOL * when; }
+
+int isph_sim_output_reached(const isph_sim *s, double when) {
+  return isph_sim_reached(s, when) || when - s->t < (double)s->prm.dt_min;
+}
+
+double isph_sim_next_output(const isph_sim *s) {
+  double every = (double)s->prm.output_every, k;
+  if (!(every > 0) || !(s->t / every < 1e15)) return -1;
+  k = (double)(long long)(s->t / every); /* t >= 0: rounded down */
+  if (k < 1) k = 1;
+  while (k > 1 && !isph_sim_output_reached(s, (k - 1) * every)) k -= 1;
+  while (isph_sim_output_reached(s, k * every)) k += 1;
+  return k * every;
+}
+
+double isph_sim_next_landing(const isph_sim *s) {
+  double next = isph_sim_next_output(s), end = (double)s->prm.t_end;
+  if (next > 0 && next - end <= ISPH_TIME_TOL * end) return next;
+  return end;
 }
 
 int isph_sim_finished(const isph_sim *s) {

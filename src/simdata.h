@@ -80,15 +80,32 @@ struct isph_sim {
   isph_stats stats;
 };
 
-/* Relative tolerance of "the time has reached T" (time.end, a frame's time),
- * as a fraction of time.end: in float, t + dt may fall a rounding short of T
- * (step.c then lands the step on time.end exactly). */
+/* Relative tolerance of "the time has reached T" (time.end, an output
+ * time), as a fraction of T: a state read back from elsewhere may hold a
+ * time a rounding short of it. The steps land on output times and time.end
+ * exactly (isph_sim_next_landing). */
 #define ISPH_TIME_TOL 1e-9
 
-/* s->t has reached the time `when`: t >= when, or short of it by less than
- * ISPH_TIME_TOL time.end. The one test of it (isph_sim_finished, the frame
- * schedule of loop.c, the last step of step.c). */
+/* s->t has reached the time `when` (>= 0): t >= when, or short of it by less
+ * than ISPH_TIME_TOL when. The test of time.end (isph_sim_finished). */
 int isph_sim_reached(const isph_sim *s, double when);
+
+/* s->t has reached the output time `when`: as isph_sim_reached, or short of
+ * it by less than time.dt_min (no step could end on it). The test of the
+ * frame schedule (loop.c) and of the landing points. */
+int isph_sim_output_reached(const isph_sim *s, double when);
+
+/* The output times are k time.output_every, k = 1, 2, ... (a product, not a
+ * sum, so every run computes the same ones): the first that s->t has not
+ * reached, or -1 without output times (time.output_every = 0, or more than
+ * 1e15 of them before t). */
+double isph_sim_next_output(const isph_sim *s);
+
+/* Where the next step may end at most: the next output time, or time.end
+ * when that comes first; an output time within ISPH_TIME_TOL of time.end
+ * takes its place. The steps land on it (dtctl.c), so the state at an output
+ * time is the same whether the run stops there or goes on. */
+double isph_sim_next_landing(const isph_sim *s);
 
 /* The scene has porous zones and the porous model is compiled in. */
 #define ISPH_SIM_POROUS(s) (ISPH_WITH_POROUS && (s)->eta != NULL)

@@ -3,7 +3,8 @@
  *
  *  0. porosity eta_i at the particles (porous scenes)     porous.c
  *  1. dt from the CFL, viscous, force, pressure-wave and
- *     diffusive limits                                    dtctl.c
+ *     diffusive limits, landing on the next output time
+ *     or time.end                                         dtctl.c
  *  2. neighbour lists (cell list, CSR)                     grid.c
  *  3. particle shifting, velocity Taylor-corrected        shift.c
  *  4. pair cache, kernel sums, position divergence,
@@ -53,10 +54,11 @@ static void settle(isph_sim *s, isph_real dt) {
 
 isph_status isph_step(isph_sim *s, isph_error *err) {
   isph_real dt;
+  double land;
   isph_status st;
   memset(&s->stats.ledger, 0, sizeof s->stats.ledger);
   isph_porous_update(s);
-  st = isph_dt_next(s, &dt, err);
+  st = isph_dt_next(s, &dt, &land, err);
   if (st) return st;
   st = isph_grid_build(&s->grid, s->n, s->x, s->y, err);
   if (st) return st;
@@ -85,9 +87,9 @@ isph_status isph_step(isph_sim *s, isph_error *err) {
                           s->stats.n_out, 100 * s->stats.mass_out / s->mass0, (double)s->prm.max_out_fraction);
   s->dt = dt;
   s->t += dt;
-  /* the step that reaches time.end lands on it exactly: in float, t + dt may
-   * fall a rounding short and leave a sliver of a step */
-  if (s->t < s->prm.t_end && isph_sim_reached(s, s->prm.t_end)) s->t = s->prm.t_end;
+  /* the step that reaches an output time or time.end lands on it exactly: in
+   * float, t + dt may fall a rounding short and leave a sliver of a step */
+  if (land >= 0) s->t = land;
   s->step++;
   return isph_diag_update(s, err);
 }

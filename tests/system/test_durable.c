@@ -4,7 +4,8 @@
  * last of them, and a restart from that frame gives the bits of the run
  * that was never stopped; a second run into a locked folder is refused, a
  * lock a killed run left is taken over; a restart cuts series.csv back with
- * a notice and takes away the frames an earlier run wrote after the state.
+ * a notice and takes away the frames an earlier run wrote after the state;
+ * the state at an output time does not depend on where the run stops.
  * Through the fake port (files in memory; its kill keeps the files as a
  * process killed at that byte leaves them). */
 #include <setjmp.h>
@@ -332,11 +333,62 @@ static void test_no_tmp_left(void **state) {
   fake_port_reset();
 }
 
+/* ---- output times --------------------------------------------------------------------- */
+
+/* run(0 -> T1) + restart(T1 -> T2) == run(0 -> T2) bit for bit when T1 is
+ * an output time: the steps land on every output time the same way whether
+ * the run stops there or goes on; the frames are at the output times
+ * exactly. */
+static void check_landing(const char *path, const char *every, const char *t1, const char *t2) {
+  const char *sets1[2] = {every, t1}, *sets2[2] = {every, t2};
+  isph_sim *a = load(path, sets1, 2), *b = load(path, sets2, 2), *c = load(path, sets2, 2);
+  isph_run_options oa = options("a", 0), ob = options("b", 0);
+  isph_error err;
+  char last[FAKE_NAME_MAX];
+  int k;
+  assert_non_null(a);
+  assert_non_null(b);
+  assert_non_null(c);
+  fake_port_reset();
+  assert_int_equal(isph_run(a, &oa, &rs, &err), ISPH_OK);
+  assert_true(a->t == (double)a->prm.t_end); /* landed on T1 */
+  check_folder("a", last, sizeof last);
+  assert_int_equal(isph_state_read(c, last, &err), ISPH_OK);
+  oa.restart = 1;
+  assert_int_equal(isph_run(c, &oa, &rs, &err), ISPH_OK);
+  assert_int_equal(isph_run(b, &ob, &rs, &err), ISPH_OK);
+  for (k = 0; k < rs.nframes; k++) /* the output times, exactly */
+    assert_true(rs.frame_t[k] == (double)k * (double)b->prm.output_every);
+  printf("  %s: %s, %s: %ld + %ld steps %016llx, %ld steps straight %016llx\n", path, every, t1, a->step,
+         c->step - a->step, (unsigned long long)isph_state_fingerprint(c), b->step,
+         (unsigned long long)isph_state_fingerprint(b));
+  assert_int_equal(c->step, b->step);
+  assert_true(isph_state_fingerprint(c) == isph_state_fingerprint(b));
+  assert_true(same_file(file("a", "series.csv"), file("b", "series.csv")));
+  tu_sim_free(a);
+  tu_sim_free(b);
+  tu_sim_free(c);
+  fake_port_reset();
+}
+
+static void test_landing_dam_break(void **state) {
+  (void)state;
+  check_landing("cases/dam_break.case", "time.output_every=0.02", "time.end=0.02", "time.end=0.04");
+}
+
+static void test_landing_lock_exchange(void **state) {
+  (void)state;
+#if ISPH_WITH_MULTIFLUID
+  check_landing("cases/lock_exchange.case", "time.output_every=0.05", "time.end=0.05", "time.end=0.1");
+#endif
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_killed_anywhere),   cmocka_unit_test(test_lock),
       cmocka_unit_test(test_restart_bookkeeping), cmocka_unit_test(test_restart_past_end),
-      cmocka_unit_test(test_no_tmp_left),
+      cmocka_unit_test(test_no_tmp_left),       cmocka_unit_test(test_landing_dam_break),
+      cmocka_unit_test(test_landing_lock_exchange),
   };
   int rc = cmocka_run_group_tests(tests, NULL, NULL);
   fake_port_reset();

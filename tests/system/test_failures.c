@@ -331,7 +331,8 @@ static void test_without_backup(void **state) {
   {
     char last[64];
     snprintf(last, sizeof last, "out/%s.bin", rs.last_frame); /* the second run's first frame: step 5 */
-    assert_string_equal(rs.last_frame, "frame_000001");
+    assert_int_equal(rs.nframes, 1);
+    assert_int_equal(strncmp(rs.frame_file[0], rs.last_frame, strlen(rs.last_frame)), 0);
     expect_text(fake_port_log_text(), last);
   }
   done(&f);

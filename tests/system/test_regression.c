@@ -28,13 +28,16 @@
  * its case's setting now (projection.c); the Poiseuille channel with the
  * volume source's time scale dt_flow (its step is bound by the viscosity);
  * every case with the state image's version 3 (its checksum trailer is not
- * part of the fingerprint, the version in the header is). */
+ * part of the fingerprint, the version in the header is); every case again
+ * with the steps landing on every output time (dtctl.c: each interval to the
+ * next output time crossed in equal steps, a little shorter than the limit,
+ * from the first step on). */
 #if ISPH_REAL_FLOAT
-static const uint64_t golden[REGRESS_NCASES] = {UINT64_C(0x5a96bbccc1416921), UINT64_C(0x74166f1a38a1d79d),
-                                                UINT64_C(0x01a60c7205608956)};
+static const uint64_t golden[REGRESS_NCASES] = {UINT64_C(0x68276cf7aa5fbd0c), UINT64_C(0x00c29819deca79aa),
+                                                UINT64_C(0x85b50f925899993a)};
 #else
-static const uint64_t golden[REGRESS_NCASES] = {UINT64_C(0xa5b12d5a3fc3bc7d), UINT64_C(0xe5d7503464df3e6d),
-                                                UINT64_C(0x2f332d2ed8459895)};
+static const uint64_t golden[REGRESS_NCASES] = {UINT64_C(0x9eed32e2a72524df), UINT64_C(0xa7b49d3ed907f33d),
+                                                UINT64_C(0x60d2c80ac538da52)};
 #endif
 
 static void test_golden(void **state) {

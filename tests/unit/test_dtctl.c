@@ -34,11 +34,24 @@ static void expect_near(double a, double b, const char *what) {
   if (!(fabs(a - b) <= 1e-6 * fabs(b))) fail_msg("%s: %.9g, by hand %.9g", what, a, b);
 }
 
+/* The step isph_dt_next takes, after checking that it lands on the next
+ * output time (or time.end) in equal steps: dt = left / n, n = ceil(left /
+ * limit), limit the smallest of the shared and per-particle limits; the
+ * limit is returned. */
 static isph_real next_dt(isph_sim *s) {
-  isph_real dt = 0;
+  isph_real dt = 0, left, n, limit = isph_dt_shared_limit(s);
+  double land = 0;
   isph_error err;
-  assert_int_equal(isph_dt_next(s, &dt, &err), ISPH_OK);
-  return dt;
+  int i;
+  for (i = 0; i < s->n_fluid; i++)
+    if (isph_dt_limit(s, i) < limit) limit = isph_dt_limit(s, i);
+  assert_int_equal(isph_dt_next(s, &dt, &land, &err), ISPH_OK);
+  left = (isph_real)(isph_sim_next_landing(s) - s->t);
+  n = (isph_real)(int)(left / limit);
+  if (n * limit < left) n += 1;
+  assert_true(dt == left / n);
+  assert_true(land == (n == 1 ? isph_sim_next_landing(s) : -1));
+  return limit;
 }
 
 static void test_limits_by_hand(void **state) {
@@ -139,12 +152,44 @@ static void test_controller_and_report_agree(void **state) {
   expect_agree("cases/lock_exchange.case", diffusive, 2, 10);
 }
 
+/* The step lands on the next output time (k time.output_every, a product)
+ * or on time.end when that comes first, the last step setting t there
+ * exactly; an output time within a rounding of time.end lands in its place. */
+static void test_landing_points(void **state) {
+  isph_sim *s = tu_scene("domain = 0 0 0.1 0.1\ndx = 0.01\nfluid.1 = 0 0 0.1 0.05\ntime.end = 0.12\n"
+                         "time.output_every = 0.05\nsolver.free_surface = explicit\nfluid.gravity = 0 0\n");
+  isph_error err;
+  (void)state;
+  assert_non_null(s);
+  assert_true(isph_sim_next_output(s) == 0.05);
+  assert_true(isph_sim_next_landing(s) == 0.05);
+  while (s->t < 0.05) assert_int_equal(isph_step(s, &err), ISPH_OK);
+  assert_true(s->t == 0.05); /* exactly */
+  assert_true(isph_sim_next_output(s) == 2 * 0.05);
+  while (s->t < 0.1) assert_int_equal(isph_step(s, &err), ISPH_OK);
+  assert_true(s->t == 2 * 0.05);
+  assert_true(isph_sim_next_landing(s) == (double)(isph_real)0.12); /* time.end before 0.15 */
+  while (!isph_sim_finished(s)) assert_int_equal(isph_step(s, &err), ISPH_OK);
+  assert_true(s->t == (double)(isph_real)0.12);
+  printf("  landed on 0.05, 0.1 and time.end = 0.12 s exactly in %ld steps\n", s->step);
+  s->prm.output_every = (isph_real)0.1;
+  s->prm.t_end = (isph_real)0.3;
+  s->t = 0.2;
+  /* 3 x 0.1 is 0.30000000000000004, time.end 0.3 (or its float): the output time lands in its place */
+  assert_true(isph_sim_next_landing(s) == 3 * (double)(isph_real)0.1);
+  s->prm.output_every = 0;
+  assert_true(isph_sim_next_output(s) < 0);
+  assert_true(isph_sim_next_landing(s) == (double)s->prm.t_end);
+  tu_sim_free(s);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_limits_by_hand),
       cmocka_unit_test(test_seepage_speed),
       cmocka_unit_test(test_eddy_viscosity_and_diffusivity),
       cmocka_unit_test(test_controller_and_report_agree),
+      cmocka_unit_test(test_landing_points),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
