@@ -75,14 +75,15 @@ isph_status isph_diag_update(isph_sim *s, isph_error *err) {
   st->max_speed = isph_sqrt(u2max);
   st->max_accel = isph_sqrt(a2max);
   bound = speed_bound(s);
-  if (st->max_speed > bound)
+  if (st->max_speed > bound) {
+    char limit[ISPH_MSG_MAX];
+    isph_dt_limit_text(s, 1, limit, sizeof limit);
     return isph_error_set(err, ISPH_E_NUMERIC,
                           "particle %d moves at %g m/s at step %ld, t = %.9g s (x = %g, y = %g m), above the "
-                          "%g m/s the scene's energy allows (3 sqrt(u0^2 + 2 |g + f| D) + D / time.end, D the "
-                          "domain diagonal): the flow is blowing up; try a time.cfl of 0.2, a coarser dx or "
-                          "solver.tolerance 1e-8",
+                          "%g m/s the scene's energy allows: the flow is blowing up; %s",
                           fastest, (double)st->max_speed, s->step, s->t, (double)s->x[fastest],
-                          (double)s->y[fastest], (double)bound);
+                          (double)s->y[fastest], (double)bound, limit);
+  }
   return ISPH_OK;
 }
 

@@ -12,7 +12,8 @@
  * (isph_dt_limit), and the limits every particle shares once
  * (isph_dt_shared_limit): the controller takes the smallest of all, and the
  * report of a time step below time.dt_min names the particle whose limit it
- * is (isph_dt_culprit), from the same two functions.
+ * is (isph_dt_culprit), from the same two functions; the limit that bound
+ * the step is kept (s->dtl) for the messages of a failure.
  * The pressure limit: the pressure field responds to particle positions
  * (through the kernel sums of the PPE and the gradient), and that response
  * is integrated explicitly in the position update. Its celerity is
@@ -26,9 +27,20 @@
  * viscosity makes dt small. */
 #include "physics.h"
 
+#include <stdarg.h>
+
+#include "port.h"
+
 /* The landing point is reached in equal steps when fewer than this many of
  * the limit are left (n = ceil(left / dt) stays an int, exact in float). */
 #define TAPER_STEPS 1000000
+
+static void format(char *buf, size_t n, const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  isph_port_vformat(buf, n, fmt, ap);
+  va_end(ap);
+}
 
 /* |g + f|^2: the acceleration every fluid particle has at rest. */
 static isph_real gravity2(const isph_params *p) {
@@ -45,79 +57,103 @@ static void terms(const isph_sim *s, int i, isph_real *u2, isph_real *a2, isph_r
   *pr = isph_fabs(s->p[i]) / s->rho[i];
 }
 
-isph_real isph_dt_shared_limit(const isph_sim *s) {
+/* *dt = limit when it is smaller, *kind = which (ISPH_DT_LIMIT_*). */
+static void bound(isph_real *dt, int *kind, isph_real limit, int which) {
+  if (limit < *dt) {
+    *dt = limit;
+    *kind = which;
+  }
+}
+
+static isph_real shared_limit(const isph_sim *s, int *kind) {
   const isph_params *p = &s->prm;
   isph_real h = s->kern.h, g2 = gravity2(p), dt = p->dt_max;
-  if (p->nu > 0 && p->visc_factor * h * h / p->nu < dt) dt = p->visc_factor * h * h / p->nu;
-  if (s->c && p->diffusivity > 0 && p->visc_factor * h * h / p->diffusivity < dt)
-    dt = p->visc_factor * h * h / p->diffusivity; /* explicit diffusion, as for viscosity */
-  if (g2 > 0 && p->force_factor * isph_sqrt(h / isph_sqrt(g2)) < dt) dt = p->force_factor * isph_sqrt(h / isph_sqrt(g2));
+  *kind = ISPH_DT_LIMIT_DT_MAX;
+  if (p->nu > 0) bound(&dt, kind, p->visc_factor * h * h / p->nu, ISPH_DT_LIMIT_VISCOSITY);
+  if (s->c && p->diffusivity > 0) /* explicit diffusion, as for viscosity */
+    bound(&dt, kind, p->visc_factor * h * h / p->diffusivity, ISPH_DT_LIMIT_DIFFUSIVITY);
+  if (g2 > 0) bound(&dt, kind, p->force_factor * isph_sqrt(h / isph_sqrt(g2)), ISPH_DT_LIMIT_FORCE);
   return dt;
 }
 
 /* Particle i's limits of the flow itself: speed, acceleration, pressure wave. */
-static isph_real flow_limit(const isph_sim *s, int i) {
+static isph_real flow_limit(const isph_sim *s, int i, int *kind) {
   const isph_params *p = &s->prm;
   isph_real h = s->kern.h, u2, a2, pr, lim = p->dt_max;
   terms(s, i, &u2, &a2, &pr);
-  if (u2 > 0 && p->cfl * h / isph_sqrt(u2) < lim) lim = p->cfl * h / isph_sqrt(u2);
+  *kind = ISPH_DT_LIMIT_DT_MAX;
+  if (u2 > 0)
+    bound(&lim, kind, p->cfl * h / isph_sqrt(u2),
+          ISPH_SIM_POROUS(s) && s->eta[i] < 1 ? ISPH_DT_LIMIT_SEEPAGE : ISPH_DT_LIMIT_CFL);
   /* the first step has no acceleration yet; below |g + f| the shared limit holds */
-  if (s->step > 0 && a2 > gravity2(p) && p->force_factor * isph_sqrt(h / isph_sqrt(a2)) < lim)
-    lim = p->force_factor * isph_sqrt(h / isph_sqrt(a2));
-  if (pr > 0 && p->pressure_factor * h / isph_sqrt(pr) < lim) lim = p->pressure_factor * h / isph_sqrt(pr);
+  if (s->step > 0 && a2 > gravity2(p)) bound(&lim, kind, p->force_factor * isph_sqrt(h / isph_sqrt(a2)), ISPH_DT_LIMIT_FORCE);
+  if (pr > 0) bound(&lim, kind, p->pressure_factor * h / isph_sqrt(pr), ISPH_DT_LIMIT_PRESSURE);
   return lim;
+}
+
+/* Particle i's limits: the flow's, and the SPS eddy viscosity's. */
+static isph_real particle_limit(const isph_sim *s, int i, isph_real *flow, int *kind) {
+  const isph_params *p = &s->prm;
+  isph_real h = s->kern.h, lim = flow_limit(s, i, kind);
+  *flow = lim;
+  if (s->nut && p->nu + s->nut[i] > 0) /* the eddy viscosity of the last step adds to nu */
+    bound(&lim, kind, p->visc_factor * h * h / (p->nu + s->nut[i]), ISPH_DT_LIMIT_SPS);
+  return lim;
+}
+
+isph_real isph_dt_shared_limit(const isph_sim *s) {
+  int kind;
+  return shared_limit(s, &kind);
 }
 
 isph_real isph_dt_limit(const isph_sim *s, int i) {
-  const isph_params *p = &s->prm;
-  isph_real h = s->kern.h, lim = flow_limit(s, i);
-  if (s->nut && p->nu + s->nut[i] > 0 && p->visc_factor * h * h / (p->nu + s->nut[i]) < lim)
-    lim = p->visc_factor * h * h / (p->nu + s->nut[i]); /* the eddy viscosity of the last step adds to nu */
-  return lim;
+  isph_real flow;
+  int kind;
+  return particle_limit(s, i, &flow, &kind);
 }
 
-/* The step the flow alone would allow: time.dt_max, gravity's force limit and
- * every particle's flow limit, without the viscous and diffusive limits
- * (ppe.c: the time scale of the volume source). */
-static isph_real flow_step(const isph_sim *s) {
+/* The step the flow alone would allow starts from time.dt_max and gravity's
+ * force limit; every particle's flow limit (without the viscous and
+ * diffusive limits) then lowers it (ppe.c: the time scale of the volume
+ * source). */
+static isph_real flow_start(const isph_sim *s) {
   const isph_params *p = &s->prm;
   isph_real h = s->kern.h, g2 = gravity2(p), dt = p->dt_max;
-  int i;
   if (g2 > 0 && p->force_factor * isph_sqrt(h / isph_sqrt(g2)) < dt) dt = p->force_factor * isph_sqrt(h / isph_sqrt(g2));
-  for (i = 0; i < s->n_fluid; i++) {
-    isph_real lim = flow_limit(s, i);
-    if (lim < dt) dt = lim;
-  }
   return dt;
 }
 
-/* The message of a time step below time.dt_min: the largest speed (as the
- * CFL limit sees it) and acceleration (at least |g + f|) over the fluid. */
-static isph_status too_small(const isph_sim *s, isph_real dt, isph_error *err) {
-  isph_real umax2 = 0, amax2 = gravity2(&s->prm), u2, a2, pr;
+/* The smallest limit, which one it is, and the fluid's largest speed (as
+ * the CFL limit sees it) and acceleration (at least |g + f|), into s->dtl;
+ * the flow's own step into s->dt_flow. */
+static isph_real smallest_limit(isph_sim *s) {
+  isph_real dt = shared_limit(s, &s->dtl.limit), umax2 = 0, amax2 = gravity2(&s->prm), u2, a2, pr;
+  isph_real flow_dt = flow_start(s);
   int i;
   for (i = 0; i < s->n_fluid; i++) {
+    int kind;
+    isph_real flow, lim = particle_limit(s, i, &flow, &kind);
+    if (flow < flow_dt) flow_dt = flow;
+    if (lim < dt) {
+      dt = lim;
+      s->dtl.limit = kind;
+    }
     terms(s, i, &u2, &a2, &pr);
     if (u2 > umax2) umax2 = u2;
     if (s->step > 0 && a2 > amax2) amax2 = a2;
   }
-  return isph_error_set(err, ISPH_E_DT,
-                        "time step %g s fell below time.dt_min = %g s at step %ld, t = %.9g s "
-                        "(max speed %g m/s, max acceleration %g m/s^2): the flow is blowing up or "
-                        "time.dt_min is too large",
-                        (double)dt, (double)s->prm.dt_min, s->step, s->t, (double)isph_sqrt(umax2),
-                        (double)isph_sqrt(amax2));
+  s->dt_flow = flow_dt;
+  s->dtl.value = dt;
+  s->dtl.speed = isph_sqrt(umax2);
+  s->dtl.accel = isph_sqrt(amax2);
+  return dt;
 }
 
 isph_status isph_dt_next(isph_sim *s, isph_real *dt_out, double *land, isph_error *err) {
   const isph_params *p = &s->prm;
-  isph_real dt = isph_dt_shared_limit(s), left;
+  isph_real left, dt = smallest_limit(s);
   double target = isph_sim_next_landing(s);
-  int i;
-  for (i = 0; i < s->n_fluid; i++) {
-    isph_real lim = isph_dt_limit(s, i);
-    if (lim < dt) dt = lim;
-  }
+  char text[ISPH_MSG_MAX];
   *land = -1;
   left = (isph_real)(target - s->t);
   /* reach the next output time (or time.end) in n = ceil(left / dt) equal
@@ -133,17 +169,102 @@ isph_status isph_dt_next(isph_sim *s, isph_real *dt_out, double *land, isph_erro
    * point depends on the output times and time.end only, so a run that stops
    * at an output time and one that goes on take the same steps to it
    * (isph_sim_next_landing). */
+  s->dtl.landing = -1;
   if (left > 0 && left < TAPER_STEPS * dt) {
     isph_real n = (isph_real)(int)(left / dt);
     if (n * dt < left) n += 1;
     dt = left / n;
     if (n == 1) *land = target; /* this step ends on it: step.c puts t there exactly */
+    if (dt < ISPH_R(0.999) * s->dtl.value) s->dtl.landing = target; /* by a visible part */
   }
-  if (!(dt >= p->dt_min)) return too_small(s, dt, err);
-  s->dt_flow = flow_step(s);
+  s->dtl.taken = dt;
+  if (!(dt >= p->dt_min)) {
+    isph_dt_limit_text(s, 0, text, sizeof text);
+    return isph_error_set(err, ISPH_E_DT, "time step %g s fell below time.dt_min = %g s at step %ld, t = %.9g s: %s",
+                          (double)dt, (double)p->dt_min, s->step, s->t, text);
+  }
   if (s->dt_flow < dt) s->dt_flow = dt;
   *dt_out = dt;
   return ISPH_OK;
+}
+
+/* ---- which limit, in words ----------------------------------------------------- */
+
+/* The limit and the keys that set it. */
+static const char *const limit_names[ISPH_DT_LIMIT_COUNT] = {
+    "time.dt_max",
+    "the Courant limit time.cfl h / max|u|",
+    "the Courant limit on the seepage speed, time.cfl h eta / max|u| (porous.N porosity)",
+    "the viscous limit time.visc_factor h^2 / fluid.nu",
+    "the SPS limit time.visc_factor h^2 / (fluid.nu + nu_t) (sps.cs)",
+    "the diffusion limit time.visc_factor h^2 / scalar.diffusivity",
+    "the force limit time.force_factor sqrt(h / max|a|)",
+    "the pressure-wave limit time.pressure_factor h / sqrt(max|P| / rho)",
+};
+
+/* What to change when the step fell below time.dt_min under limit k. */
+static void floor_advice(const isph_sim *s, int k, char *buf, size_t n) {
+  const isph_params *p = &s->prm;
+  switch (k) {
+  case ISPH_DT_LIMIT_VISCOSITY:
+    format(buf, n, "lower fluid.nu (%g m^2/s) or time.dt_min, or use a coarser dx (the limit grows as dx^2)",
+           (double)p->nu);
+    return;
+  case ISPH_DT_LIMIT_SPS: format(buf, n, "lower sps.cs (%g) or time.dt_min", (double)p->sps_cs); return;
+  case ISPH_DT_LIMIT_DIFFUSIVITY:
+    format(buf, n, "lower scalar.diffusivity (%g m^2/s) or time.dt_min, or use a coarser dx", (double)p->diffusivity);
+    return;
+  case ISPH_DT_LIMIT_CFL:
+  case ISPH_DT_LIMIT_SEEPAGE:
+  case ISPH_DT_LIMIT_FORCE:
+    if (s->step == 0)
+      format(buf, n, "time.dt_min is too large for the start (max |u| %g m/s, max |a| %g m/s^2)",
+             (double)s->dtl.speed, (double)s->dtl.accel);
+    else
+      format(buf, n, "the flow is blowing up (max |u| %g m/s, max |a| %g m/s^2), or time.dt_min is too large",
+             (double)s->dtl.speed, (double)s->dtl.accel);
+    return;
+  case ISPH_DT_LIMIT_PRESSURE: format(buf, n, "lower time.dt_min, or the pressure is blowing up"); return;
+  default: format(buf, n, "lower time.dt_min"); return;
+  }
+}
+
+/* What to change when the flow blew up under limit k. */
+static void blowup_advice(const isph_sim *s, int k, char *buf, size_t n) {
+  const isph_params *p = &s->prm;
+  switch (k) {
+  case ISPH_DT_LIMIT_CFL:
+  case ISPH_DT_LIMIT_SEEPAGE:
+    format(buf, n, "try a smaller time.cfl (%g), a coarser dx or a tighter solver.tolerance (%g)", (double)p->cfl,
+           (double)p->cg_tolerance);
+    return;
+  case ISPH_DT_LIMIT_FORCE:
+    format(buf, n, "try a smaller time.force_factor (%g) or time.cfl (%g)", (double)p->force_factor, (double)p->cfl);
+    return;
+  case ISPH_DT_LIMIT_PRESSURE:
+    format(buf, n, "try a smaller time.pressure_factor (%g) or a coarser dx", (double)p->pressure_factor);
+    return;
+  case ISPH_DT_LIMIT_DT_MAX:
+    format(buf, n, "try a smaller time.dt_max (%g s) or time.cfl (%g)", (double)p->dt_max, (double)p->cfl);
+    return;
+  default: /* viscous, SPS, diffusion: the explicit term is stable under its limit, the motion was not it */
+    format(buf, n,
+           "the step is not the cause (the %s term is stable at it; the volume source relaxes over the flow's step, %g s): "
+           "try a tighter solver.tolerance (%g) or another dx",
+           k == ISPH_DT_LIMIT_DIFFUSIVITY ? "diffusion" : "viscous", (double)s->dt_flow, (double)p->cg_tolerance);
+    return;
+  }
+}
+
+void isph_dt_limit_text(const isph_sim *s, int blowup, char *buf, size_t n) {
+  int k = s->dtl.limit >= 0 && s->dtl.limit < ISPH_DT_LIMIT_COUNT ? s->dtl.limit : ISPH_DT_LIMIT_DT_MAX;
+  char advice[ISPH_MSG_MAX / 2], taper[80] = "";
+  if (blowup) blowup_advice(s, k, advice, sizeof advice);
+  else floor_advice(s, k, advice, sizeof advice);
+  if (s->dtl.landing >= 0)
+    format(taper, sizeof taper, ", shortened to %g s to land on t = %.9g s", (double)s->dtl.taken, s->dtl.landing);
+  format(buf, n, "the step was bound by %s = %g s (h = %g m)%s: %s", limit_names[k], (double)s->dtl.value,
+         (double)s->kern.h, taper, advice);
 }
 
 int isph_dt_culprit(const isph_sim *s) {

@@ -16,8 +16,15 @@ void isph_error_clear(isph_error *err) {
 static void fill(isph_error *err, isph_status code, const char *file, int line, const char *fmt,
                  va_list ap) {
   size_t n;
+  int len;
   err->code = code;
-  isph_port_vformat(err->message, sizeof err->message, fmt, ap);
+  len = isph_port_vformat(err->message, sizeof err->message, fmt, ap);
+  if (len >= (int)sizeof err->message) { /* too long: end after the last whole word, with "..." */
+    size_t cut = sizeof err->message - 4;
+    while (cut > sizeof err->message / 2 && err->message[cut] != ' ') cut--;
+    if (err->message[cut] != ' ') cut = sizeof err->message - 4; /* one long word: cut it */
+    memcpy(err->message + cut, "...", 4);
+  }
   err->line = line;
   err->file[0] = '\0';
   if (file) {

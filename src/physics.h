@@ -73,7 +73,8 @@ void isph_pgrad_accel(const isph_sim *s, isph_real dt, isph_real *ax, isph_real 
  * every fluid particle's isph_dt_limit, shortened to land in equal steps on
  * the next output time or time.end (isph_sim_next_landing): *land is that
  * time when the step ends on it (step.c then sets t to it exactly), else -1.
- * ISPH_E_DT when it falls below time.dt_min. */
+ * What bound it goes to s->dtl. ISPH_E_DT when it falls below time.dt_min,
+ * naming the limit. */
 isph_status isph_dt_next(isph_sim *s, isph_real *dt, double *land, isph_error *err);
 /* src/dtctl.c: the limits every particle shares: time.dt_max, the viscous
  * visc_factor h^2 / nu, the diffusive visc_factor h^2 / Gamma (two-fluid
@@ -84,6 +85,23 @@ isph_real isph_dt_shared_limit(const isph_sim *s);
  * (nu + nu_t,i) with SPS, force_factor sqrt(h / |a_i|) after the first step
  * where |a_i| > |g + f|, pressure_factor h / sqrt(|P_i| / rho_i). */
 isph_real isph_dt_limit(const isph_sim *s, int i);
+/* The limits of isph_dt_next (s->dtl.limit). */
+enum {
+  ISPH_DT_LIMIT_DT_MAX,      /* time.dt_max */
+  ISPH_DT_LIMIT_CFL,         /* time.cfl h / max|u| */
+  ISPH_DT_LIMIT_SEEPAGE,     /* the same on the seepage speed |u| / eta of a porous zone */
+  ISPH_DT_LIMIT_VISCOSITY,   /* time.visc_factor h^2 / fluid.nu */
+  ISPH_DT_LIMIT_SPS,         /* time.visc_factor h^2 / (fluid.nu + nu_t) */
+  ISPH_DT_LIMIT_DIFFUSIVITY, /* time.visc_factor h^2 / scalar.diffusivity */
+  ISPH_DT_LIMIT_FORCE,       /* time.force_factor sqrt(h / max|a|) */
+  ISPH_DT_LIMIT_PRESSURE,    /* time.pressure_factor h / sqrt(max|P| / rho) */
+  ISPH_DT_LIMIT_COUNT
+};
+/* src/dtctl.c: "the step was bound by <the limit and its keys> = <its
+ * value>: <what to change>" for the last isph_dt_next, into buf; the advice
+ * for a time step below time.dt_min (blowup 0) or for a flow that blew up
+ * (blowup 1: diag.c). */
+void isph_dt_limit_text(const isph_sim *s, int blowup, char *buf, size_t n);
 /* src/dtctl.c: the fluid particle with the smallest isph_dt_limit, -1 when
  * the shared limit is smaller still (a particle with a non-finite speed or
  * pressure is named at once). */

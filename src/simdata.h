@@ -12,6 +12,16 @@
 #include "isph/sim.h"
 #include "kernel.h"
 
+/* What bound the last time step (dtctl.c). */
+typedef struct isph_dt_info {
+  int limit;          /* ISPH_DT_LIMIT_* (physics.h) */
+  isph_real value;    /* the limit's value [s] */
+  isph_real taken;    /* the step: the limit, or less to land on an output time [s] */
+  double landing;     /* the output time (or time.end) it was shortened for by 0.1 % or more, else -1 */
+  isph_real speed;    /* max |u| of the fluid (the seepage speed in porous zones) [m/s] */
+  isph_real accel;    /* max |a| (gravity and body force before the first step) [m/s^2] */
+} isph_dt_info;
+
 struct isph_sim {
   isph_params prm;
   isph_kernel kern;
@@ -72,6 +82,7 @@ struct isph_sim {
   long step;
   isph_real dt_flow; /* the step's dt without its viscous and diffusive limits, at least dt (dtctl.c) */
   double mass0; /* fluid mass the case lays out [kg/m]: spray.c's reference */
+  isph_dt_info dtl;  /* what bound the last time step (dtctl.c), for the messages */
   isph_real phi_full; /* sum over a full lattice of dx^2 W: the volume source's reference */
   isph_real lap_scale; /* d / (div r of a full lattice): makes the SPH Laplacians exact for
                         * quadratic fields on the initial lattice (pairs.c scales F_ij by it) */

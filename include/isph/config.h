@@ -44,7 +44,7 @@
 #endif
 /* Longest error message, in bytes, terminating NUL included. */
 #ifndef ISPH_MSG_MAX
-#define ISPH_MSG_MAX 320
+#define ISPH_MSG_MAX 512
 #endif
 /* Longest file name kept in an error record, in bytes. */
 #ifndef ISPH_PATH_MAX

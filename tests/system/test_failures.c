@@ -232,8 +232,45 @@ static void test_dt_floor_at_start(void **state) {
   expect_where(&err, 1, -1);
   expect_text(err.message, "from t = 0 s");
   expect_text(err.message, "time.dt_min");
+  expect_text(err.message, "the step was bound by the force limit time.force_factor sqrt(h / max|a|)");
+  expect_text(err.message, "time.dt_min is too large for the start");
   assert_int_equal(rs.bad_particle, -1);
   done(&f);
+}
+
+/* fluid.nu = 100 m^2/s (the top of its range): the viscous limit
+ * time.visc_factor h^2 / nu = 2.8e-8 s binds every step, and the run goes on
+ * (the PPE's volume source is relaxed over the flow's own step, ppe.c; with
+ * it over dt the run failed at step 1 with 'try a time.cfl of 0.2'). A blow-up
+ * under that step (one particle thrown at 1e4 m/s, above the speed bound of
+ * diag.c) names the viscous limit and never time.cfl; with time.dt_min = 1e-7
+ * s the step below it names the viscous limit and fluid.nu. */
+static void test_viscous_limit_named(void **state) {
+  const char *sets[] = {"fluid.nu=100"}, *floor_sets[] = {"fluid.nu=100", "time.dt_min=1e-7"};
+  fixture f = make("cases/dam_break.case", sets, 1, 1), g = make("cases/dam_break.case", floor_sets, 2, 1);
+  isph_sim *s = f.s;
+  isph_real h = s->kern.h, visc = s->prm.visc_factor * h * h / s->prm.nu;
+  isph_error err;
+  int i = 2000;
+  (void)state;
+  fake_port_reset();
+  assert_int_equal(run_to(&f, 3, &err), ISPH_OK);
+  assert_int_equal(s->dtl.limit, ISPH_DT_LIMIT_VISCOSITY);
+  assert_true(s->dtl.value == visc);
+  printf("  fluid.nu = 100: 3 steps of %g s, the viscous limit %g s\n", (double)s->dt, (double)visc);
+  s->u[i] = 10000; /* m/s: cfl h / 1e4 = 9.5e-8 s, still above the viscous limit */
+  assert_int_equal(run_to(&f, 4, &err), ISPH_E_NUMERIC);
+  printf("  %s\n", err.message);
+  expect_text(err.message, "the viscous limit time.visc_factor h^2 / fluid.nu");
+  expect_text(err.message, "the step is not the cause");
+  expect_text(err.message, "solver.tolerance");
+  assert_null(strstr(err.message, "time.cfl"));
+  assert_int_equal(run_to(&g, 3, &err), ISPH_E_DT);
+  printf("  %s\n", err.message);
+  expect_text(err.message, "the viscous limit time.visc_factor h^2 / fluid.nu");
+  expect_text(err.message, "lower fluid.nu (100 m^2/s)");
+  done(&f);
+  done(&g);
 }
 
 /* time.dt_min raised mid-run above the pressure-wave limit: the particle
@@ -264,6 +301,7 @@ static void test_dt_floor_mid_run(void **state) {
   assert_int_equal(run_to(&f, 20, &err), ISPH_E_DT);
   expect_where(&err, 11, deepest);
   expect_text(err.message, "time-step limit");
+  expect_text(err.message, "the pressure-wave limit time.pressure_factor h / sqrt(max|P| / rho)");
   done(&f);
 }
 
@@ -365,8 +403,8 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_nan_pressure),       cmocka_unit_test(test_nan_velocity),
       cmocka_unit_test(test_infinite_velocity),  cmocka_unit_test(test_nan_position),
-      cmocka_unit_test(test_particle_leaves),
-      cmocka_unit_test(test_spray_limit),    cmocka_unit_test(test_dt_floor_at_start),
+      cmocka_unit_test(test_particle_leaves),    cmocka_unit_test(test_spray_limit),
+      cmocka_unit_test(test_dt_floor_at_start),  cmocka_unit_test(test_viscous_limit_named),
       cmocka_unit_test(test_dt_floor_mid_run),   cmocka_unit_test(test_cg_no_convergence_then_continue),
       cmocka_unit_test(test_without_backup),     cmocka_unit_test(test_culprit),
   };

@@ -429,9 +429,16 @@ static void test_error_long_message(void **state) {
   memset(big, 'm', sizeof big - 1);
   big[sizeof big - 1] = '\0';
   isph_error_set(&err, ISPH_E_CAPACITY, "%s", big);
-  /* cut to fit, always terminated */
+  /* cut to fit, always terminated, "..." saying so (no space: cut at the end) */
   assert_int_equal(strlen(err.message), ISPH_MSG_MAX - 1);
-  assert_memory_equal(err.message, big, ISPH_MSG_MAX - 1);
+  assert_memory_equal(err.message, big, ISPH_MSG_MAX - 4);
+  assert_string_equal(err.message + ISPH_MSG_MAX - 4, "...");
+  /* words: the cut comes after the last whole one */
+  memset(big, 'w', sizeof big - 1);
+  big[ISPH_MSG_MAX - 20] = ' ';
+  isph_error_set(&err, ISPH_E_CAPACITY, "%s", big);
+  assert_int_equal(strlen(err.message), ISPH_MSG_MAX - 20 + 3);
+  assert_string_equal(err.message + ISPH_MSG_MAX - 20, "...");
 }
 
 static void test_error_null_record(void **state) {

@@ -34,24 +34,20 @@ static void expect_near(double a, double b, const char *what) {
   if (!(fabs(a - b) <= 1e-6 * fabs(b))) fail_msg("%s: %.9g, by hand %.9g", what, a, b);
 }
 
-/* The step isph_dt_next takes, after checking that it lands on the next
- * output time (or time.end) in equal steps: dt = left / n, n = ceil(left /
- * limit), limit the smallest of the shared and per-particle limits; the
- * limit is returned. */
+/* The controller's limit (s->dtl.value: the step before it is shortened to
+ * land on the next output time), after checking the step it takes: the
+ * interval to the landing point in equal steps, n = ceil(left / limit). */
 static isph_real next_dt(isph_sim *s) {
-  isph_real dt = 0, left, n, limit = isph_dt_shared_limit(s);
+  isph_real dt = 0, left, n;
   double land = 0;
   isph_error err;
-  int i;
-  for (i = 0; i < s->n_fluid; i++)
-    if (isph_dt_limit(s, i) < limit) limit = isph_dt_limit(s, i);
   assert_int_equal(isph_dt_next(s, &dt, &land, &err), ISPH_OK);
   left = (isph_real)(isph_sim_next_landing(s) - s->t);
-  n = (isph_real)(int)(left / limit);
-  if (n * limit < left) n += 1;
+  n = (isph_real)(int)(left / s->dtl.value);
+  if (n * s->dtl.value < left) n += 1;
   assert_true(dt == left / n);
   assert_true(land == (n == 1 ? isph_sim_next_landing(s) : -1));
-  return limit;
+  return s->dtl.value;
 }
 
 static void test_limits_by_hand(void **state) {
@@ -64,6 +60,7 @@ static void test_limits_by_hand(void **state) {
   expect_near(isph_dt_limit(s, 3), 0.01, "a particle at rest: time.dt_max");
   assert_int_equal(isph_dt_culprit(s), -1);
   expect_near(next_dt(s), 0.25 * sqrt(h / 9.81), "isph_dt_next at rest");
+  assert_int_equal(s->dtl.limit, ISPH_DT_LIMIT_FORCE);
   s->u[5] = 2; /* cfl h / |u| = 0.2 * 0.013 / 2 = 1.3e-3 s */
   expect_near(isph_dt_limit(s, 5), 0.2 * h / 2, "cfl h / |u|, |u| = 2 m/s");
   s->p[6] = 1000; /* pressure_factor h / sqrt(|P| / rho) = 0.25 * 0.013 / 1 */
@@ -75,7 +72,11 @@ static void test_limits_by_hand(void **state) {
   s->ax[8] = 5; /* below |g|: the shared limit holds */
   expect_near(isph_dt_limit(s, 8), 0.01, "|a| = 5 m/s^2 < |g|: none");
   expect_near(next_dt(s), 0.2 * h / 2, "isph_dt_next: the fastest particle's");
+  assert_int_equal(s->dtl.limit, ISPH_DT_LIMIT_CFL);
   assert_int_equal(isph_dt_culprit(s), 5);
+  s->p[6] = 1e6; /* 0.25 * 0.013 / sqrt(1000) = 1.03e-4 s: the pressure wave binds */
+  expect_near(next_dt(s), 0.25 * h / sqrt(1000.0), "isph_dt_next: the pressure-wave limit");
+  assert_int_equal(s->dtl.limit, ISPH_DT_LIMIT_PRESSURE);
   tu_sim_free(s);
 }
 
@@ -91,6 +92,8 @@ static void test_seepage_speed(void **state) {
   s->u[4] = 1; /* seepage 2 m/s */
   expect_near(isph_dt_limit(s, 4), 0.2 * h / 2, "cfl h eta / |u_d|, eta = 0.5, |u_d| = 1 m/s");
   assert_int_equal(isph_dt_culprit(s), 4);
+  expect_near(next_dt(s), 0.2 * h / 2, "isph_dt_next: the seepage limit");
+  assert_int_equal(s->dtl.limit, ISPH_DT_LIMIT_SEEPAGE);
   tu_sim_free(s);
 }
 
@@ -106,11 +109,15 @@ static void test_eddy_viscosity_and_diffusivity(void **state) {
   s->nut[9] = (isph_real)1e-3;
   expect_near(isph_dt_limit(s, 9), 0.125 * h * h / (1e-6 + 1e-3), "visc h^2 / (nu + nu_t), nu_t = 1e-3");
   assert_int_equal(isph_dt_culprit(s), 9);
+  next_dt(s);
+  assert_int_equal(s->dtl.limit, ISPH_DT_LIMIT_SPS);
   tu_sim_free(s);
   s = block("scalar.1 = 0 0 0.05 0.1\nscalar.diffusivity = 1e-3\nfluid.gravity = 0 0\ntime.dt_max = 100\n");
   assert_non_null(s);
   expect_near(isph_dt_shared_limit(s), 0.125 * h * h / 1e-3, "shared: visc_factor h^2 / Gamma");
   assert_int_equal(isph_dt_culprit(s), -1);
+  next_dt(s);
+  assert_int_equal(s->dtl.limit, ISPH_DT_LIMIT_DIFFUSIVITY);
   tu_sim_free(s);
 }
 
