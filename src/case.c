@@ -6,8 +6,12 @@
 
 #include <stddef.h>
 
+#include <string.h>
+
 #include "kernel.h"
 #include "keys.h"
+#include "outfile.h"
+#include "scene.h"
 #include "writer.h"
 
 void isph_params_defaults(isph_params *p) {
@@ -51,6 +55,28 @@ static isph_status check_boxes(const isph_params *p, const where *w, const char 
     if (!inside(p->domain, r[i]))
       return isph_error_at(w->err, ISPH_E_INPUT, w->file, last(line(w, key, i + 1), line(w, "domain", 0)),
                            "%s.%d is not inside the domain", key, i + 1);
+  }
+  return ISPH_OK;
+}
+
+/* Pressure probes and level gauges read the fluid where they are: one
+ * outside the domain would read 0 for the whole run. */
+static isph_status check_probes(const isph_params *p, const where *w) {
+  int k;
+  for (k = 0; k < p->n_probe; k++) {
+    isph_real x = p->probe[k][0], y = p->probe[k][1];
+    if (!(x >= p->domain[0] && x <= p->domain[2] && y >= p->domain[1] && y <= p->domain[3]))
+      return isph_error_at(w->err, ISPH_E_INPUT, w->file, last(line(w, "probe", k + 1), line(w, "domain", 0)),
+                           "probe.%d = %g %g m is outside the domain [%g, %g] x [%g, %g] m (it would read 0)", k + 1,
+                           (double)x, (double)y, (double)p->domain[0], (double)p->domain[2], (double)p->domain[1],
+                           (double)p->domain[3]);
+  }
+  for (k = 0; k < p->n_gauge; k++) {
+    isph_real x = p->gauge[k][0];
+    if (!(x >= p->domain[0] && x <= p->domain[2]))
+      return isph_error_at(w->err, ISPH_E_INPUT, w->file, last(line(w, "gauge", k + 1), line(w, "domain", 0)),
+                           "gauge.%d at x = %g m is outside the domain's [%g, %g] m (it would read the floor)", k + 1,
+                           (double)x, (double)p->domain[0], (double)p->domain[2]);
   }
   return ISPH_OK;
 }
@@ -151,6 +177,47 @@ static isph_status check_domain(const isph_params *p, const where *w) {
   return ISPH_OK;
 }
 
+/* One region's reason in the message of a scene without fluid. */
+static void empty_reason(const isph_params *p, int k, const isph_scene_empty *e, char *buf, size_t n) {
+  char name[24];
+  if (k < p->n_fluid) isph_outfile_format(name, sizeof name, "fluid.%d", k + 1);
+  else isph_outfile_format(name, sizeof name, "disc.%d", k - p->n_fluid + 1);
+  if (e->points == 0)
+    isph_outfile_format(buf, n, "%s holds no point of the dx = %g m lattice (empty lattice)", name, (double)p->dx);
+  else if (e->outside == 0)
+    isph_outfile_format(buf, n, "%s: its %ld lattice point(s) are all inside walls (covered by walls)", name,
+                        e->points);
+  else
+    isph_outfile_format(buf, n, "%s: its %ld lattice point(s) are %s outside the domain's lattice", name, e->points,
+                        e->walled ? "inside walls or" : "all");
+}
+
+/* A scene whose fluid regions lay out no fluid particle at all: refused,
+ * naming each region and why (an empty lattice, covered by walls, outside
+ * the domain), at the line of the first of them. */
+static isph_status check_fluid_made(const isph_params *p, const where *w) {
+  char msg[ISPH_MSG_MAX], part[160];
+  size_t used;
+  int k, nreg = p->n_fluid + p->n_disc, first = 0;
+  isph_scene_empty e;
+  for (k = 0; k < nreg; k++)
+    if (!isph_scene_region_empty(p, k, &e)) return ISPH_OK;
+  isph_outfile_format(msg, sizeof msg, "no fluid particle in the scene:");
+  for (k = 0; k < nreg; k++) {
+    int at = k < p->n_fluid ? line(w, "fluid", k + 1) : line(w, "disc", k - p->n_fluid + 1);
+    if (!first || (at && at < first)) first = at;
+    isph_scene_region_empty(p, k, &e);
+    empty_reason(p, k, &e, part, sizeof part);
+    used = strlen(msg);
+    if (used + strlen(part) + 8 >= sizeof msg) {
+      isph_outfile_format(msg + used, sizeof msg - used, " ...");
+      break;
+    }
+    isph_outfile_format(msg + used, sizeof msg - used, "%s %s", k ? ";" : "", part);
+  }
+  return isph_error_at(w->err, ISPH_E_INPUT, w->file, first, "%s", msg);
+}
+
 isph_status isph_params_check(const isph_params *p, const char *file, const int *lines, isph_error *err) {
   where w;
   isph_status st;
@@ -163,6 +230,8 @@ isph_status isph_params_check(const isph_params *p, const char *file, const int 
   if (!st) st = check_discs(p, &w);
   if (!st) st = check_porous(p, &w);
   if (!st) st = check_boxes(p, &w, "wall", (const isph_real(*)[4])p->wall, p->n_wall);
+  if (!st) st = check_probes(p, &w);
+  if (!st) st = check_fluid_made(p, &w);
   return st;
 }
 

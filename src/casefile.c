@@ -38,14 +38,44 @@ enum { NUM_OK, NUM_BAD, NUM_UNREP };
 static const char *const yes_words[] = {"yes", "true", "on", "1"};
 static const char *const no_words[] = {"no", "false", "off", "0"};
 
+#define SET_SHOWN 48 /* bytes of a --set text a message quotes */
+
+/* text into out[0..n) with control characters (a garbage file's escape
+ * codes) written as \xNN, cut after max bytes of text with "...". */
+static void shown(char *out, size_t n, const char *text, size_t max) {
+  static const char hex[] = "0123456789abcdef";
+  size_t o = 0, i;
+  for (i = 0; text[i] && o + 8 < n; i++) {
+    unsigned char ch = (unsigned char)text[i];
+    if (i == max) {
+      memcpy(out + o, "...", 3);
+      o += 3;
+      break;
+    }
+    if (ch < 0x20 || ch == 0x7f) {
+      out[o++] = '\\';
+      out[o++] = 'x';
+      out[o++] = hex[ch >> 4];
+      out[o++] = hex[ch & 15];
+    } else {
+      out[o++] = (char)ch;
+    }
+  }
+  out[o] = '\0';
+}
+
 static isph_status fail(const ctx *c, const char *fmt, ...) {
-  char msg[ISPH_MSG_MAX];
+  char msg[ISPH_MSG_MAX], text[ISPH_MSG_MAX + 8], set[4 * SET_SHOWN];
   va_list ap;
   va_start(ap, fmt);
   isph_port_vformat(msg, sizeof msg, fmt, ap);
   va_end(ap);
-  if (c->set) return isph_error_at(c->err, ISPH_E_INPUT, "--set", 0, "--set %s: %s", c->set, msg);
-  return isph_error_at(c->err, ISPH_E_INPUT, c->file, c->line, "%s", msg);
+  shown(text, sizeof text, msg, sizeof text);
+  if (c->set) {
+    shown(set, sizeof set, c->set, SET_SHOWN);
+    return isph_error_at(c->err, ISPH_E_INPUT, "--set", 0, "--set %s: %s", set, text);
+  }
+  return isph_error_at(c->err, ISPH_E_INPUT, c->file, c->line, "%s", text);
 }
 
 static int is_space(char ch) {
@@ -418,8 +448,9 @@ isph_status isph_case_set(const isph_key *keys, int nkeys, void *params, const c
   c.set = assignment;
   n = strlen(assignment);
   if (n >= ISPH_CASE_MAX_LINE)
-    return fail(&c, "longer than ISPH_CASE_MAX_LINE=%d allows (%d bytes)", ISPH_CASE_MAX_LINE,
-                ISPH_CASE_MAX_LINE - 1);
+    return fail(&c, "%lu bytes, longer than a case line may be (%d bytes: ISPH_CASE_MAX_LINE=%d; rebuild with "
+                    "-DISPH_CASE_MAX_LINE=... for longer ones)",
+                (unsigned long)n, ISPH_CASE_MAX_LINE - 1, ISPH_CASE_MAX_LINE);
   memcpy(buf, assignment, n + 1);
   s = trim(buf);
   if (!*s) return fail(&c, "expected KEY=VALUE");

@@ -85,6 +85,49 @@ isph_status isph_sim_count(const isph_params *prm, int *n_fluid, int *n_wall, is
   return ISPH_OK;
 }
 
+/* The lattice indices whose points may lie in [lo, hi] on an axis from
+ * origin o: a margin of one point each side (in_rect decides). */
+static void index_range(isph_real o, isph_real lo, isph_real hi, isph_real dx, double *i0, double *i1) {
+  *i0 = (double)((lo - o) / dx) - 1.5;
+  *i1 = (double)((hi - o) / dx) + 0.5;
+  if (*i0 < 0) *i0 = 0;
+}
+
+static int in_region(const isph_params *p, int k, isph_real x, isph_real y) {
+  if (k < p->n_fluid) return in_rect(p->fluid[k], x, y);
+  k -= p->n_fluid;
+  return (x - p->disc[k][0]) * (x - p->disc[k][0]) + (y - p->disc[k][1]) * (y - p->disc[k][1]) <
+         p->disc[k][2] * p->disc[k][2];
+}
+
+int isph_scene_region_empty(const isph_params *p, int k, isph_scene_empty *why) {
+  isph_real box[4];
+  double i0, i1, j0, j1;
+  int nx, ny, i, j;
+  if (k < p->n_fluid) {
+    box[0] = p->fluid[k][0], box[1] = p->fluid[k][1], box[2] = p->fluid[k][2], box[3] = p->fluid[k][3];
+  } else {
+    const isph_real *d = p->disc[k - p->n_fluid];
+    box[0] = d[0] - d[2], box[1] = d[1] - d[2], box[2] = d[0] + d[2], box[3] = d[1] + d[2];
+  }
+  why->points = why->walled = why->outside = 0;
+  index_range(p->domain[0], box[0], box[2], p->dx, &i0, &i1);
+  index_range(p->domain[1], box[1], box[3], p->dx, &j0, &j1);
+  if (!((i1 - i0 + 1) * (j1 - j0 + 1) <= 4.0 * ISPH_MAX_PARTICLES + 1e6)) return 0; /* too large to count */
+  lattice_size(p, &nx, &ny);
+  for (j = (int)j0; j <= (int)j1; j++)
+    for (i = (int)i0; i <= (int)i1; i++) {
+      isph_real x, y;
+      lattice_point(p, i, j, &x, &y);
+      if (!in_region(p, k, x, y)) continue;
+      why->points++;
+      if (i >= nx || j >= ny || x >= p->domain[2] || y >= p->domain[3]) why->outside++;
+      else if (in_any((const isph_real(*)[4])p->wall, p->n_wall, x, y)) why->walled++;
+      else return 0; /* a fluid particle */
+    }
+  return 1;
+}
+
 /* cos(2 pi t) from + - * / only (no libm: same bits everywhere): reduce t to
  * [-1/2, 1/2], then to |2 pi t| <= pi/2 by symmetry, then a Taylor series to
  * degree 20 (error < 1e-17 on [0, pi/2]). Used for initial fields only. */

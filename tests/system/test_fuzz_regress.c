@@ -50,11 +50,10 @@ static const input inputs[] = {
     {"a number below the double range", S("dx = 1e-400\n"), FUZZ_PARSE_FAILED},
     {"a numbered key past its count", S("fluid.99 = 0 0 1 1\n"), FUZZ_PARSE_FAILED},
     {"a --set with no '='", S("fluid.1 = 0 0 1 1\n\0dx"), FUZZ_SET_FAILED},
-    {"fluid rectangle holding no lattice point (a scene of no particle)",
-     S("domain = 0 0 1 1\ndx = 0.01\nfluid.1 = 0.001 0.001 0.002 0.002\n"), FUZZ_RAN},
-    {"fluid under a wall everywhere (walls only)", S("domain = 0 0 0.3 0.3\ndx = 0.01\nfluid.1 = 0 0 0.3 0.3\n"
-                                                     "wall.1 = 0 0 0.3 0.3\n"),
-     FUZZ_RAN},
+    {"fluid rectangle holding no lattice point (a scene of no fluid particle: refused by isph_params_check)",
+     S("domain = 0 0 1 1\ndx = 0.01\nfluid.1 = 0.001 0.001 0.002 0.002\n"), FUZZ_CHECK_FAILED},
+    {"fluid under a wall everywhere (walls only: refused too)",
+     S("domain = 0 0 0.3 0.3\ndx = 0.01\nfluid.1 = 0 0 0.3 0.3\nwall.1 = 0 0 0.3 0.3\n"), FUZZ_CHECK_FAILED},
     {"a periodic box full of fluid, no free surface",
      S("domain = 0 0 0.3 0.3\ndx = 0.01\nfluid.1 = 0 0 0.3 0.3\nperiodic_x = yes\nperiodic_y = yes\n"
        "solver.free_surface = none\n"),

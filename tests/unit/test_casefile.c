@@ -489,6 +489,32 @@ static void test_set(void **state) {
   expect_set_error(&p, "dx=-1", "'dx' = -1 is out of range");
 }
 
+/* A --set longer than a case line: refused whole, its text shown cut short
+ * with "...", the message ending in whole words; escape codes of a garbage
+ * file or option are shown as \xNN, never passed to the terminal. */
+static void test_long_and_garbage_text(void **state) {
+  char big[400];
+  tparams p;
+  isph_error e;
+  size_t n;
+  (void)state;
+  memset(big, '1', sizeof big - 1);
+  big[sizeof big - 1] = '\0';
+  memcpy(big, "dx=", 3);
+  expect_ok("dx = 0.1\n", &p);
+  expect_set_error(&p, big, "...: 399 bytes, longer than a case line may be (255 bytes");
+  assert_int_equal(set(&p, big, &e), ISPH_E_INPUT);
+  n = strlen(e.message);
+  printf("  %s\n", e.message);
+  assert_true(n < sizeof e.message - 1);
+  assert_true(e.message[n - 1] == ')'); /* whole, not cut mid-word */
+  expect_error("dx = 0.1\n\033[31mred = 3\n", 2, "unknown key '\\x1b[31mred'");
+  expect_error("fluid.1 = 0 0 \033]0;title\007 1\n", 1, "got '\\x1b]0;title\\x07'");
+  assert_int_equal(set(&p, "dx=\033[2J", &e), ISPH_E_INPUT);
+  printf("  %s\n", e.message);
+  assert_null(strchr(e.message, '\033'));
+}
+
 /* ---- defaults file ------------------------------------------------------------- */
 
 static char *defaults_text(size_t *len) {
@@ -564,6 +590,7 @@ static void test_defaults_round_trip(void **state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_defaults),
+      cmocka_unit_test(test_long_and_garbage_text),
       cmocka_unit_test(test_find_and_seen_size),
       cmocka_unit_test(test_full_file),
       cmocka_unit_test(test_crlf_no_final_newline),

@@ -1,7 +1,8 @@
 /* Reading a case (src/case.c, src/keys.c): the line table has exactly one
  * slot per key, the enumerations' name tables agree with the key table's
- * choices, and every check that involves several keys names the line of the
- * last of them the file set. */
+ * choices, every check that involves several keys names the line of the
+ * last of them the file set, a scene without fluid particles and probes
+ * outside the domain are refused. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -91,6 +92,34 @@ static void test_multi_key_lines(void **state) {
             NULL, 0, 4, "solver.pressure_gradient");
 }
 
+/* A scene whose fluid regions lay out no fluid particle is refused, each
+ * region named with why (the line of the first); one region with a
+ * particle is enough. */
+static void test_no_fluid(void **state) {
+  static const char *const sliver[] = {"fluid.1=0.3 0.3 0.3001 0.3001"};
+  (void)state;
+  expect_at("domain = 0 0 1 1\ndx = 0.1\nfluid.1 = 0 0 1 1\n", sliver, 1, 3, "fluid.1 holds no point");
+  expect_at("domain = 0 0 1 1\ndx = 0.1\nfluid.1 = 0.3 0.3 0.34 0.34\n", NULL, 0, 3, "(empty lattice)");
+  expect_at("domain = 0 0 1 1\ndx = 0.1\nwall.1 = 0 0 1 0.5\nfluid.1 = 0 0 1 0.4\n", NULL, 0, 4,
+            "its 40 lattice point(s) are all inside walls (covered by walls)");
+  expect_at("domain = 0 0 1 1\ndx = 0.1\nwall.1 = 0 0 1 0.5\nfluid.1 = 0 0 1 0.4\ndisc.1 = 0.5 0.5 0.04\n", NULL, 0,
+            4, "fluid.1: its 40 lattice point(s) are all inside walls (covered by walls); disc.1 holds no point");
+  {
+    static const char ok[] = "domain = 0 0 1 1\ndx = 0.1\nfluid.1 = 0.3 0.3 0.34 0.34\nfluid.2 = 0 0 0.2 0.2\n";
+    isph_params p;
+    isph_error err;
+    assert_int_equal(isph_params_load(&p, lines, ok, strlen(ok), "t.case", NULL, 0, &err), ISPH_OK);
+  }
+}
+
+/* Probes and gauges outside the domain would read 0 all run: refused. */
+static void test_probes_inside(void **state) {
+  (void)state;
+  expect_at("domain = 0 0 1 1\nfluid.1 = 0 0 1 0.5\nprobe.1 = 0.5 0.1\nprobe.2 = 5 5\n", NULL, 0, 4,
+            "probe.2 = 5 5 m is outside the domain");
+  expect_at("domain = 0 0 1 1\nfluid.1 = 0 0 1 0.5\ngauge.1 = -0.1\n", NULL, 0, 3, "gauge.1 at x = -0.1 m is outside");
+}
+
 static void test_load_ok(void **state) {
   static const char text[] = "fluid.1 = 0 0 1 1\n\ndx = 0.05\n";
   static const char *const sets[] = {"time.end=2"};
@@ -110,6 +139,7 @@ static void test_load_ok(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {cmocka_unit_test(test_line_slots), cmocka_unit_test(test_choices_agree),
-                                     cmocka_unit_test(test_multi_key_lines), cmocka_unit_test(test_load_ok)};
+                                     cmocka_unit_test(test_multi_key_lines), cmocka_unit_test(test_no_fluid),
+                                     cmocka_unit_test(test_probes_inside), cmocka_unit_test(test_load_ok)};
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
