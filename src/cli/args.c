@@ -79,6 +79,7 @@ int cli_parse(int argc, char **argv, cli *c) {
     rc = 0;
     if (strcmp(a, "-o") == 0 || strcmp(a, "--output") == 0) {
       if (!next) return usage_error("missing folder after", a);
+      if (!next[0]) return usage_error("empty folder name after", a); /* not the current folder by accident */
       c->out_dir = argv[++i];
     } else if (strcmp(a, "--until") == 0 || strcmp(a, "--every") == 0 || strcmp(a, "--steps") == 0) {
       if (!next) return usage_error("missing value after", a);
@@ -93,7 +94,7 @@ int cli_parse(int argc, char **argv, cli *c) {
       if (c->nsets == ISPH_CLI_MAX_SETS) return usage_error("too many --set options", NULL);
       c->sets[c->nsets++] = argv[++i];
     } else if (strcmp(a, "--restart") == 0) {
-      if (!next) return usage_error("missing file after", a);
+      if (!next || !next[0]) return usage_error("missing file after", a);
       c->restart = argv[++i];
     } else if (strcmp(a, "--quiet") == 0 || strcmp(a, "-q") == 0) {
       c->quiet = 1;
@@ -125,8 +126,11 @@ void cli_print_escaped(FILE *f, const char *text) {
 }
 
 int cli_report(const isph_error *e) {
-  if (e->file[0] && e->line > 0) fprintf(stderr, "isph:%s:%d: %s\n", e->file, e->line, e->message);
-  else if (e->file[0]) fprintf(stderr, "isph:%s: %s\n", e->file, e->message);
-  else fprintf(stderr, "isph: %s\n", e->message);
+  fputs("isph:", stderr);
+  if (e->file[0]) cli_print_escaped(stderr, e->file);
+  if (e->file[0] && e->line > 0) fprintf(stderr, ":%d", e->line);
+  fputs(e->file[0] ? ": " : " ", stderr);
+  cli_print_escaped(stderr, e->message);
+  fputc('\n', stderr);
   return e->code == ISPH_E_INPUT || e->code == ISPH_E_ARG || e->code == ISPH_E_LOCKED ? 2 : 1;
 }

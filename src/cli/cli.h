@@ -23,9 +23,9 @@ extern const char cli_usage[];
 /* Parse argv into c: 0, or 2 after printing the usage error. */
 int cli_parse(int argc, char **argv, cli *c);
 
-/* Print the error record as "isph:FILE:LINE: message"; the exit status it
- * calls for: 2 for a case-file or argument error and a locked output
- * folder, 1 otherwise. */
+/* Print the error record as "isph:FILE:LINE: message" (control characters
+ * escaped as \xNN); the exit status it calls for: 2 for a case-file or
+ * argument error and a locked output folder, 1 otherwise. */
 int cli_report(const isph_error *e);
 
 /* text to f with control characters written as \xNN. */

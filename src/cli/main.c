@@ -7,18 +7,30 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "cli.h"
 
+/* The whole file, or NULL with errno set (a folder is EISDIR: fopen takes one). */
 static char *read_file(const char *name, size_t *len) {
   FILE *f = fopen(name, "rb");
+  struct stat st;
   char *buf = NULL;
   size_t cap = 0, n = 0;
+  int bad = 0;
   if (!f) return NULL;
+  if (fstat(fileno(f), &st) == 0 && S_ISDIR(st.st_mode)) {
+    fclose(f);
+    errno = EISDIR;
+    return NULL;
+  }
   for (;;) {
     if (n + 4096 > cap) {
       char *nb = realloc(buf, cap = 2 * cap + 8192);
-      if (!nb) break;
+      if (!nb) {
+        bad = ENOMEM;
+        break;
+      }
       buf = nb;
     }
     {
@@ -27,7 +39,13 @@ static char *read_file(const char *name, size_t *len) {
       if (got == 0) break;
     }
   }
+  if (!bad && ferror(f)) bad = errno ? errno : EIO;
   fclose(f);
+  if (bad) {
+    free(buf);
+    errno = bad;
+    return NULL;
+  }
   *len = n;
   return buf;
 }
@@ -38,7 +56,9 @@ static int load_case(const cli *c, isph_params *p, isph_error *err) {
   char *text = read_file(c->case_file, &len);
   isph_status st;
   if (!text) {
-    fprintf(stderr, "isph: cannot read case file %s: %s\n", c->case_file, strerror(errno));
+    fputs("isph: cannot read case file ", stderr);
+    cli_print_escaped(stderr, c->case_file);
+    fprintf(stderr, ": %s\n", strerror(errno));
     return 2;
   }
   st = isph_params_load(p, lines, text, len, c->case_file, c->sets, c->nsets, err);

@@ -10,7 +10,9 @@
 
 #include "cli.h"
 
+/* Make dir and its parents; 0, or -1 with errno (ENOTDIR: dir is a file). */
 static int make_dir(const char *dir) {
+  struct stat st;
   char buf[ISPH_RUN_PATH_MAX];
   size_t i, n = strlen(dir);
   if (n >= sizeof buf) return -1;
@@ -22,6 +24,8 @@ static int make_dir(const char *dir) {
       if (mkdir(buf, 0777) != 0 && errno != EEXIST) return -1;
       buf[i] = keep;
     }
+  if (stat(dir, &st) != 0) return -1;
+  if (!S_ISDIR(st.st_mode)) return errno = ENOTDIR, -1;
   return 0;
 }
 
@@ -54,7 +58,15 @@ int cli_simulate(const cli *c, const isph_params *p, isph_error *err, int finger
   size_t bytes;
   void *arena, *backup = NULL;
   int w, h, rc = 0;
-  isph_status st = isph_sim_bytes(p, &bytes, err);
+  isph_status st;
+  if (c->out_dir && strlen(c->out_dir) > ISPH_RUN_DIR_MAX) { /* before a folder of it is made */
+    fprintf(stderr,
+            "isph: output folder name of %lu bytes is longer than the %d bytes allowed (ISPH_RUN_DIR_MAX: "
+            "ISPH_RUN_PATH_MAX=%d less 32 for the file names): use a shorter path\n",
+            (unsigned long)strlen(c->out_dir), ISPH_RUN_DIR_MAX, ISPH_RUN_PATH_MAX);
+    return 2;
+  }
+  st = isph_sim_bytes(p, &bytes, err);
   if (st) return cli_report(err);
   arena = malloc(bytes);
   if (!arena) return fprintf(stderr, "isph: cannot allocate the %lu-byte arena\n", (unsigned long)bytes), 1;
@@ -82,7 +94,9 @@ int cli_simulate(const cli *c, const isph_params *p, isph_error *err, int finger
             o.image_bytes, (unsigned long)o.backup_bytes);
     rc = 1;
   } else if (!fingerprint && make_dir(dir) != 0) {
-    fprintf(stderr, "isph: cannot create output folder %s: %s\n", dir, strerror(errno));
+    fputs("isph: cannot create output folder ", stderr);
+    cli_print_escaped(stderr, dir);
+    fprintf(stderr, ": %s\n", errno == ENOTDIR ? "it or a folder above it is not a directory" : strerror(errno));
     rc = 1;
   } else {
     rc = run(c, sim, &o, err, fingerprint);
