@@ -134,13 +134,15 @@ static isph_status begin(isph_sim *s, const isph_run_options *o, isph_run_state 
 /* The domain check after a step (grid.c would only see it at the next one). */
 static isph_status check_domain(isph_sim *s, isph_error *err) {
   const isph_grid *g = &s->grid;
+  char limit[ISPH_MSG_MAX];
   int i = isph_grid_first_outside(g, s->n, s->x, s->y);
   if (i < 0) return ISPH_OK;
+  isph_dt_limit_text(s, 1, limit, sizeof limit); /* the advice for the limit that bound the step */
   return isph_error_set(err, ISPH_E_DOMAIN,
                         "particle %d (%s) left the domain: it is at (%g, %g) m, outside [%g, %g] x [%g, %g] m "
-                        "(lower the time step with time.cfl, or widen the domain)",
+                        "(widen the domain if the flow goes there); %s",
                         i, isph_kind_name(s->kind[i]), (double)s->x[i], (double)s->y[i], (double)g->lo[0],
-                        (double)g->hi[0], (double)g->lo[1], (double)g->hi[1]);
+                        (double)g->hi[0], (double)g->lo[1], (double)g->hi[1], limit);
 }
 
 static void progress(const isph_sim *s, double t0, double wall0, double now) {

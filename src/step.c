@@ -79,12 +79,15 @@ isph_status isph_step(isph_sim *s, isph_error *err) {
   isph_pgrad_correct_and_move(s, dt);
   if (s->t < s->prm.settle) settle(s, dt);
   s->stats.wall_clamps = isph_walls_clamp(s);
-  if (isph_spray_remove(s, dt) > 0 && s->stats.mass_out > s->prm.max_out_fraction * s->mass0)
+  if (isph_spray_remove(s, dt) > 0 && s->stats.mass_out > s->prm.max_out_fraction * s->mass0) {
+    char limit[ISPH_MSG_MAX];
+    isph_dt_limit_text(s, 1, limit, sizeof limit); /* the advice for the limit that bound the step */
     return isph_error_set(err, ISPH_E_DOMAIN,
                           "%ld fluid particles (%.3g %% of the fluid mass) have left the fluid (the domain, a "
                           "non-finite value or a jump over run.max_jump supports), more than "
-                          "run.max_out_fraction = %g: the flow is blowing up, or widen the domain",
-                          s->stats.n_out, 100 * s->stats.mass_out / s->mass0, (double)s->prm.max_out_fraction);
+                          "run.max_out_fraction = %g: widen the domain if the flow goes there; %s",
+                          s->stats.n_out, 100 * s->stats.mass_out / s->mass0, (double)s->prm.max_out_fraction, limit);
+  }
   s->dt = dt;
   s->t += dt;
   /* the step that reaches an output time or time.end lands on it exactly: in

@@ -217,6 +217,7 @@ static void test_spray_limit(void **state) {
   assert_int_equal(s->step, 2); /* restored, with the particle back in the fluid */
   assert_int_equal(s->n_fluid, n0);
   assert_true(s->y[i] < s->prm.domain[3]);
+  expect_text(err.message, "the step was bound by the Courant limit"); /* 5 m/s: time.cfl's advice is right */
   done(&f);
 }
 
