@@ -49,7 +49,12 @@ static isph_status stale(const char *name, isph_error *err) {
                           "the output folder is in use by the run of process %ld (its lock is '%s'): wait for "
                           "it to end or write elsewhere (-o); if no such run is going on, remove the lock",
                           pid, name);
-  if (pid > 0)
+  if (pid > 0 && pid == isph_port_process_id())
+    isph_outfile_log(ISPH_LOG_WARN,
+                     "isph: '%s' holds this process's id %ld, left by an earlier run that did not end (killed?): "
+                     "taken over",
+                     name, pid);
+  else if (pid > 0)
     isph_outfile_log(ISPH_LOG_WARN, "isph: '%s' was left by process %ld, which is not running (killed?): taken over",
                      name, pid);
   else

@@ -1,10 +1,13 @@
 /* A whole run: steps from the current state to time.end (or time.max_steps),
- * frames at every time.output_every, a series row per step, progress on the
- * log, and what happens when something goes wrong. All files go through the
- * port's byte sinks, each written to NAME.tmp and renamed into place, so a
- * crash mid-write never leaves a truncated file under its final name, and
- * the frames.csv / frames.pvd index, rewritten after each frame, only ever
- * lists complete frames.
+ * frames at every time.output_every (the steps land on each output time),
+ * a series row per step, progress on the log, and what happens when
+ * something goes wrong. The output folder is locked for the run
+ * (DIR/isph.lock holding the process id: another run's is ISPH_E_LOCKED, a
+ * dead process's is taken over). All files go through the port's byte
+ * sinks, each written to NAME.tmp, synced and renamed into place, and
+ * series.csv is synced before each frame enters the index, so whatever
+ * stops the run (a crash, kill -9), the frames.csv / frames.pvd index only
+ * ever lists complete frames and series.csv reaches the last of them.
  *
  * When a step fails (NaN or infinity, CG breakdown or no convergence, a
  * particle leaving the domain, the time step below time.dt_min, a pool
@@ -38,9 +41,11 @@
 /* Run s to time.end (or time.max_steps); rs receives the index and, on
  * failure, where it happened. Returns the first failure (see above);
  * ISPH_E_ARG on NULL arguments, ISPH_E_CAPACITY before the first step when
- * the output folder name is longer than ISPH_RUN_PATH_MAX - 32 bytes, the PNG
- * or snapshot buffer is too small, or the run would list more than
- * ISPH_MAX_FRAMES frames (also during the run, when the index fills). */
+ * the output folder name is longer than ISPH_RUN_DIR_MAX bytes, the PNG or
+ * snapshot buffer is too small, or the run would list more than
+ * ISPH_MAX_FRAMES frames (also during the run, when the index fills);
+ * ISPH_E_LOCKED when another running process holds the folder; ISPH_E_INPUT
+ * for a restart (o->restart) from a state past time.end or time.max_steps. */
 isph_status isph_run(isph_sim *s, const isph_run_options *o, isph_run_state *rs, isph_error *err);
 
 #endif
