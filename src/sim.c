@@ -32,6 +32,7 @@ double isph_sim_next_output(const isph_sim *s) {
 double isph_sim_next_landing(const isph_sim *s) {
   double next = isph_sim_next_output(s), end = (double)s->prm.t_end;
   if (next > 0 && next - end <= ISPH_TIME_TOL * end) return next;
+  if (isph_sim_reached(s, end)) return next; /* a step past the end: never a sliver of one to time.end */
   return end;
 }
 

@@ -93,9 +93,18 @@ struct isph_sim {
 
 /* Relative tolerance of "the time has reached T" (time.end, an output
  * time), as a fraction of T: a state read back from elsewhere may hold a
- * time a rounding short of it. The steps land on output times and time.end
- * exactly (isph_sim_next_landing). */
+ * time a rounding short of it, and time.end and time.output_every are reals
+ * of the build's precision, so in float k output_every and time.end differ
+ * by roundings of up to about 1e-7 of them (3 x 0.1f is 7.5e-9 s short of
+ * 0.3f): within it the output time takes time.end's place as the landing
+ * point and the run ends there (a step of 1.9e-8 s to time.end blew a float
+ * dam break up). The steps land on output times and time.end exactly
+ * (isph_sim_next_landing). */
+#if ISPH_REAL_FLOAT
+#define ISPH_TIME_TOL 1e-6
+#else
 #define ISPH_TIME_TOL 1e-9
+#endif
 
 /* s->t has reached the time `when` (>= 0): t >= when, or short of it by less
  * than ISPH_TIME_TOL when. The test of time.end (isph_sim_finished). */
@@ -114,8 +123,10 @@ double isph_sim_next_output(const isph_sim *s);
 
 /* Where the next step may end at most: the next output time, or time.end
  * when that comes first; an output time within ISPH_TIME_TOL of time.end
- * takes its place. The steps land on it (dtctl.c), so the state at an output
- * time is the same whether the run stops there or goes on. */
+ * takes its place, and once time.end is reached (a program that steps on)
+ * the next output time is (-1 without one: no landing point). The steps land
+ * on it (dtctl.c), so the state at an output time is the same whether the run
+ * stops there or goes on. */
 double isph_sim_next_landing(const isph_sim *s);
 
 /* The scene has porous zones and the porous model is compiled in. */

@@ -165,26 +165,31 @@ static void test_controller_and_report_agree(void **state) {
 static void test_landing_points(void **state) {
   isph_sim *s = tu_scene("domain = 0 0 0.1 0.1\ndx = 0.01\nfluid.1 = 0 0 0.1 0.05\ntime.end = 0.12\n"
                          "time.output_every = 0.05\nsolver.free_surface = explicit\nfluid.gravity = 0 0\n");
+  const double every = (double)(isph_real)0.05, end = (double)(isph_real)0.12; /* the keys are reals */
   isph_error err;
   (void)state;
   assert_non_null(s);
-  assert_true(isph_sim_next_output(s) == 0.05);
-  assert_true(isph_sim_next_landing(s) == 0.05);
-  while (s->t < 0.05) assert_int_equal(isph_step(s, &err), ISPH_OK);
-  assert_true(s->t == 0.05); /* exactly */
-  assert_true(isph_sim_next_output(s) == 2 * 0.05);
-  while (s->t < 0.1) assert_int_equal(isph_step(s, &err), ISPH_OK);
-  assert_true(s->t == 2 * 0.05);
-  assert_true(isph_sim_next_landing(s) == (double)(isph_real)0.12); /* time.end before 0.15 */
+  assert_true(isph_sim_next_output(s) == every);
+  assert_true(isph_sim_next_landing(s) == every);
+  while (s->t < every) assert_int_equal(isph_step(s, &err), ISPH_OK);
+  assert_true(s->t == every); /* exactly */
+  assert_true(isph_sim_next_output(s) == 2 * every);
+  while (s->t < 2 * every) assert_int_equal(isph_step(s, &err), ISPH_OK);
+  assert_true(s->t == 2 * every);
+  assert_true(isph_sim_next_landing(s) == end); /* time.end before 3 x 0.05 */
   while (!isph_sim_finished(s)) assert_int_equal(isph_step(s, &err), ISPH_OK);
-  assert_true(s->t == (double)(isph_real)0.12);
+  assert_true(s->t == end);
   printf("  landed on 0.05, 0.1 and time.end = 0.12 s exactly in %ld steps\n", s->step);
   s->prm.output_every = (isph_real)0.1;
   s->prm.t_end = (isph_real)0.3;
   s->t = 0.2;
-  /* 3 x 0.1 is 0.30000000000000004, time.end 0.3 (or its float): the output time lands in its place */
+  /* 3 x 0.1 is 0.30000000000000004 (in float 7.5e-9 short of 0.3f): the output time lands in time.end's place,
+   * and the run ends there */
   assert_true(isph_sim_next_landing(s) == 3 * (double)(isph_real)0.1);
+  s->t = 3 * (double)(isph_real)0.1;
+  assert_true(isph_sim_finished(s));
   s->prm.output_every = 0;
+  s->t = 0.2;
   assert_true(isph_sim_next_output(s) < 0);
   assert_true(isph_sim_next_landing(s) == (double)s->prm.t_end);
   tu_sim_free(s);
