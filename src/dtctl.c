@@ -267,6 +267,16 @@ void isph_dt_limit_text(const isph_sim *s, int blowup, char *buf, size_t n) {
          (double)s->kern.h, taper, advice);
 }
 
+const char *isph_dt_limit_word(const isph_sim *s) {
+  static const char *const words[ISPH_DT_LIMIT_COUNT] = {"dt_max",    "courant", "seepage", "viscous",
+                                                         "sps",       "diffusion", "force", "pressure_wave"};
+  static const char *const landing[ISPH_DT_LIMIT_COUNT] = {
+      "dt_max+landing",    "courant+landing", "seepage+landing", "viscous+landing",
+      "sps+landing",       "diffusion+landing", "force+landing", "pressure_wave+landing"};
+  int k = s->dtl.limit >= 0 && s->dtl.limit < ISPH_DT_LIMIT_COUNT ? s->dtl.limit : ISPH_DT_LIMIT_DT_MAX;
+  return s->dtl.landing >= 0 ? landing[k] : words[k];
+}
+
 int isph_dt_culprit(const isph_sim *s) {
   isph_real shared = isph_dt_shared_limit(s), best = 0, u2, a2, pr;
   int i, bad = -1;

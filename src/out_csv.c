@@ -102,3 +102,21 @@ isph_status isph_csv_write_row(isph_writer *w, const double *vals, int k, isph_e
   isph_writer_bytes(w, "\n", 1);
   return ISPH_OK;
 }
+
+isph_status isph_csv_write_row_word(isph_writer *w, const double *vals, int k, int at, const char *word,
+                                    isph_error *err) {
+  int c, cells = 0;
+  if (k < 0 || (k > 0 && !vals) || at < 0 || at > k)
+    return isph_error_set(err, ISPH_E_ARG, "csv: series row with %d values and a word at %d", k, at);
+  if (!good_name(word))
+    return isph_error_set(err, ISPH_E_ARG, "csv: the word of a series row must be non-empty, without ',' '\"' "
+                          "'<' '>' '&' or control characters");
+  for (c = 0; c <= k; c++) {
+    if (c == at) name_cell(w, word, cells++ == 0);
+    if (c == k) break;
+    if (cells++) isph_writer_bytes(w, ",", 1);
+    isph_writer_real(w, vals[c]);
+  }
+  isph_writer_bytes(w, "\n", 1);
+  return ISPH_OK;
+}

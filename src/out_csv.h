@@ -26,5 +26,9 @@ isph_status isph_csv_write_header(isph_writer *w, const char *const *names, int 
 /* ... then one row of k values per call (counters such as a step number print
  * as integers: "%g"-style formatting drops a zero fraction). */
 isph_status isph_csv_write_row(isph_writer *w, const double *vals, int k, isph_error *err);
+/* ... or a row of k values with one text cell (a word, by the naming rules
+ * of a column name) before value `at` (0 <= at <= k). */
+isph_status isph_csv_write_row_word(isph_writer *w, const double *vals, int k, int at, const char *word,
+                                    isph_error *err);
 
 #endif

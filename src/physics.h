@@ -102,6 +102,11 @@ enum {
  * for a time step below time.dt_min (blowup 0) or for a flow that blew up
  * (blowup 1: diag.c). */
 void isph_dt_limit_text(const isph_sim *s, int blowup, char *buf, size_t n);
+/* src/dtctl.c: the limit that bound the last isph_dt_next as a word of
+ * series.csv's dt_limit column: dt_max, courant, seepage, viscous, sps,
+ * diffusion, force, pressure_wave; with "+landing" when the step was
+ * shortened by 0.1 % or more to land on an output time or time.end. */
+const char *isph_dt_limit_word(const isph_sim *s);
 /* src/dtctl.c: the fluid particle with the smallest isph_dt_limit, -1 when
  * the shared limit is smaller still (a particle with a non-finite speed or
  * pressure is named at once). */

@@ -3,6 +3,7 @@
 
 #include "out_csv.h"
 #include "outfile.h"
+#include "physics.h"
 #include "restart.h"
 #include "simdata.h"
 
@@ -46,9 +47,10 @@ static isph_status series_header(isph_writer *w, const isph_sim *s, isph_error *
                                             "mean_div", "kinetic_energy", "potential_energy", "mass", "max_speed",
                                             "n_surface", "wall_clamps", "front_x"};
   char extra[2 * ISPH_MAX_PROBES][16];
-  const char *names[SERIES_FIXED + ISPH_LEDGER_N + 4 + 2 * ISPH_MAX_PROBES];
+  const char *names[SERIES_FIXED + 1 + ISPH_LEDGER_N + 4 + 2 * ISPH_MAX_PROBES];
   int k, n = 0;
   for (k = 0; k < SERIES_FIXED; k++) names[n++] = fixed[k];
+  names[n++] = "dt_limit";
   for (k = 0; k < ISPH_LEDGER_N; k++) names[n++] = isph_ledger_names[k];
   names[n++] = "shift_capped";
   names[n++] = "n_out";
@@ -83,6 +85,7 @@ isph_status isph_series_row(isph_writer *w, const isph_sim *s, isph_error *err) 
   v[n++] = st->n_surface;
   v[n++] = st->wall_clamps;
   v[n++] = front_x(s);
+  /* the dt_limit word goes in at SERIES_FIXED, after front_x */
   isph_ledger_values(&st->ledger, v + n);
   n += ISPH_LEDGER_N;
   v[n++] = st->shift_capped;
@@ -92,7 +95,7 @@ isph_status isph_series_row(isph_writer *w, const isph_sim *s, isph_error *err) 
   for (k = 0; k < s->prm.n_probe; k++)
     v[n++] = isph_series_probe_pressure(s, s->prm.probe[k][0], s->prm.probe[k][1]);
   for (k = 0; k < s->prm.n_gauge; k++) v[n++] = gauge_level(s, s->prm.gauge[k][0]);
-  return isph_csv_write_row(w, v, n, err);
+  return isph_csv_write_row_word(w, v, n, SERIES_FIXED, isph_dt_limit_word(s), err);
 }
 
 isph_status isph_series_open(const isph_sim *s, const isph_run_options *o, isph_writer *w, char *name,

@@ -383,12 +383,92 @@ static void test_landing_lock_exchange(void **state) {
 #endif
 }
 
+/* ---- which limit bound each step: series.csv's dt_limit ---------------------------- */
+
+/* The dt_limit words of dir/series.csv's rows, one per row, each at most
+ * 31 characters, into words[]; the rows read. The column is found by its
+ * name in the header. */
+static int series_words(const char *dir, char words[][32], int max) {
+  char *t = text_of(file(dir, "series.csv")), *line = t, *end;
+  int col = -1, rows = 0, k;
+  end = strchr(line, '\n');
+  assert_non_null(end);
+  *end = '\0';
+  {
+    char *p = line;
+    for (k = 0; p; k++) {
+      char *comma = strchr(p, ',');
+      size_t len = comma ? (size_t)(comma - p) : strlen(p);
+      if (len == 8 && strncmp(p, "dt_limit", 8) == 0) col = k;
+      p = comma ? comma + 1 : NULL;
+    }
+  }
+  assert_int_equal(col, 14); /* after front_x, before the ledger: t, dt and step keep their columns */
+  for (line = end + 1; rows < max && (end = strchr(line, '\n')) != NULL; line = end + 1) {
+    char *p = line, *comma;
+    *end = '\0';
+    for (k = 0; k < col && p; k++) p = strchr(p, ',') ? strchr(p, ',') + 1 : NULL;
+    assert_non_null(p);
+    comma = strchr(p, ',');
+    if (comma) *comma = '\0';
+    snprintf(words[rows++], 32, "%s", p);
+  }
+  free(t);
+  return rows;
+}
+
+/* Scenes whose binding limit is known: fluid.nu = 100 m^2/s, the viscous
+ * limit time.visc_factor h^2 / nu = 2.8e-8 s far below every other (and the
+ * 710000 steps to the first output time shorten it by less than 0.1 %); the
+ * still tank, gravity's force limit at the first step (no acceleration yet)
+ * and then the pressure wave of the bed row (test_failures' time.dt_min
+ * failure names it too), with output times only at time.end; with frames
+ * every 0.1 s (about 120 steps to each) some steps are shortened by 0.1 % or
+ * more to land on them. */
+static void test_series_dt_limit(void **state) {
+  const char *nu[] = {"fluid.nu=100", "time.max_steps=5"};
+  const char *still[] = {"time.output_every=0", "time.max_steps=30"}, *framed[] = {"time.max_steps=30"};
+  isph_sim *s = load("cases/dam_break.case", nu, 2), *h = load("cases/hydrostatic.case", still, 2);
+  isph_sim *g = load("cases/hydrostatic.case", framed, 1);
+  isph_run_options o = options("dl", 0);
+  isph_error err;
+  char words[40][32];
+  int n, k, landing = 0;
+  (void)state;
+  fake_port_reset();
+  o.formats = ISPH_OUT_BIN;
+  assert_int_equal(isph_run(s, &o, &rs, &err), ISPH_OK);
+  n = series_words("dl", words, 40);
+  assert_int_equal(n, 5);
+  for (k = 0; k < n; k++) assert_string_equal(words[k], "viscous");
+  assert_int_equal(isph_run(h, &o, &rs, &err), ISPH_OK);
+  n = series_words("dl", words, 40);
+  assert_int_equal(n, 30);
+  assert_true(strncmp(words[0], "force", 5) == 0);
+  for (k = 1; k < n; k++) assert_string_equal(words[k], "pressure_wave");
+  assert_int_equal(isph_run(g, &o, &rs, &err), ISPH_OK);
+  n = series_words("dl", words, 40);
+  assert_int_equal(n, 30);
+  for (k = 1; k < n; k++) {
+    assert_true(strncmp(words[k], "pressure_wave", 13) == 0);
+    landing += strcmp(words[k], "pressure_wave+landing") == 0;
+  }
+  printf("  fluid.nu = 100: viscous x 5; the still tank: %s, then pressure_wave x 29 (+landing in %d of 29 with "
+         "frames every 0.1 s)\n",
+         words[0], landing);
+  assert_true(landing > 0);
+  tu_sim_free(s);
+  tu_sim_free(h);
+  tu_sim_free(g);
+  fake_port_reset();
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_killed_anywhere),   cmocka_unit_test(test_lock),
       cmocka_unit_test(test_restart_bookkeeping), cmocka_unit_test(test_restart_past_end),
       cmocka_unit_test(test_no_tmp_left),       cmocka_unit_test(test_landing_dam_break),
-      cmocka_unit_test(test_landing_lock_exchange),
+      cmocka_unit_test(test_landing_lock_exchange), cmocka_unit_test(test_series_dt_limit),
   };
   int rc = cmocka_run_group_tests(tests, NULL, NULL);
   fake_port_reset();

@@ -217,12 +217,36 @@ static void test_series(void **state) {
   free(text);
 }
 
+/* A series row with a word in it (series.csv's dt_limit): the word where it
+ * was asked for, first, between values or last; a word that is not a plain
+ * name is refused and writes nothing. */
+static void test_series_word(void **state) {
+  static const double v[2] = {1, 0.5};
+  isph_writer w;
+  isph_error err;
+  char *text;
+  (void)state;
+  assert_int_equal(isph_writer_open(&w, "words.csv", &err), ISPH_OK);
+  assert_int_equal(isph_csv_write_row_word(&w, v, 2, 0, "courant", &err), ISPH_OK);
+  assert_int_equal(isph_csv_write_row_word(&w, v, 2, 1, "viscous+landing", &err), ISPH_OK);
+  assert_int_equal(isph_csv_write_row_word(&w, v, 2, 2, "dt_max", &err), ISPH_OK);
+  assert_int_equal(isph_csv_write_row_word(&w, v, 0, 0, "force", &err), ISPH_OK);
+  assert_int_equal(isph_csv_write_row_word(&w, v, 2, 1, "a,b", &err), ISPH_E_ARG);
+  assert_int_equal(isph_csv_write_row_word(&w, v, 2, 1, "", &err), ISPH_E_ARG);
+  assert_int_equal(isph_csv_write_row_word(&w, v, 2, 3, "x", &err), ISPH_E_ARG);
+  assert_int_equal(isph_writer_close(&w, &err), ISPH_OK);
+  text = file_text("words.csv");
+  assert_string_equal(text, "courant,1,0.5\n1,viscous+landing,0.5\n1,0.5,dt_max\nforce\n");
+  free(text);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test_setup(test_table_round_trip, setup),
       cmocka_unit_test_setup(test_empty_table_is_header, setup),
       cmocka_unit_test_setup(test_bad_columns_write_nothing, setup),
       cmocka_unit_test_setup(test_series, setup),
+      cmocka_unit_test_setup(test_series_word, setup),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
