@@ -113,15 +113,14 @@ static void test_implicit_dam_break_impact(void **state) {
   /* the water reached the far wall (x = 0.584 m) */
   assert_true(front > 0.57);
   /* nothing feeds energy into the flow: E = KE + PE can only fall (viscosity,
-   * the impact), so any rise is the discretisation's. It rose by 0.24 % at
-   * most, before the impact; the explicit treatment gained 12 J/m (20 %) in
-   * the impact and blew up at t = 0.257 s. After the impact the rise is
-   * chaotic in the time step: 0.24-1.5 % with time.pressure_factor 0.25 or
-   * 0.2501 and time.cfl 0.2 or 0.1995, double and float, before the steps
-   * landed on the output times; 0.26 % (double) and 1.8 % (float) at the
-   * case's output times with them, 0.8 % and 1.3 % at output_every 0.01.
-   * Bound: 3 %, well below the explicit treatment's. */
-  TU_CHECK_LE(emax / e0, 1.03, "max E(t) / E(first step)");
+   * the impact), so any rise is the discretisation's. With the compact
+   * projection it rose by 0.24 % at most, before the impact, and by up to
+   * 1.8 % after it depending on the time step; the explicit treatment gained
+   * 12 J/m (20 %) in the impact and blew up at t = 0.257 s. With the exact
+   * projection (the case's) and the steps landing on the output times it
+   * never rises above E at the first step (the ratio prints 1, double and
+   * float). Bound: 1 %. */
+  TU_CHECK_LE(emax / e0, 1.01, "max E(t) / E(first step)");
   assert_true(tu_fluid_mass(s) == m0);
   tu_sim_free(s);
 }

@@ -108,8 +108,10 @@ static void test_lid_froude(void **state) {
    * 0.01 with the time step: in float 0.444-0.448 over changes of 5e-4 of
    * time.cfl and time.pressure_factor before the steps landed on the output
    * times, 0.434-0.454 with them (output_every 0.25, 0.5, 10,
-   * pressure_factor 0.2501); the case's: 0.441 in double, 0.439 in float.
-   * Asserted: [0.44, 0.50] widened by that scatter, [0.43, 0.51]. */
+   * pressure_factor 0.2501). With the exact-projection tree's bounded volume
+   * source and the steps landing on the output times, the case's: 0.440 in
+   * double, 0.443 in float. Asserted: [0.44, 0.50] widened by that scatter,
+   * [0.43, 0.51]. */
   print_range(r.fr);
   assert_true(r.fr >= 0.43 && r.fr <= 0.51);
   /* 0.870 at the end of the fit (t = 6.96 s; float 0.868) */
@@ -129,8 +131,10 @@ static void test_free_surface_froude(void **state) {
    * Taylor-corrected after each shift the front ran at 0.423 (0.423-0.445 over
    * those steps, 0.423 at H/40); without the correction of C either (which
    * issue 4 asks for) 0.449-0.456. With the steps landing on the output
-   * times: 0.447 in double, 0.453 in float. The same bound as the lid's
-   * (one realization's scatter of about 0.01). */
+   * times: 0.447 in double, 0.453 in float; with the bounded volume source
+   * too, 0.442 in double and 0.431 in float (outside issue 4's range, the
+   * float run's front 2 % slower). The same bound as the lid's (one
+   * realization's scatter of about 0.01), which the float run meets by 0.001. */
   print_range(r.fr);
   assert_true(r.fr >= 0.43 && r.fr <= 0.51);
   /* 0.904 at the end of the fit (t = 6.90 s; float 0.913) */
