@@ -3,24 +3,18 @@
 
 #include <string.h>
 
+#include "frame.h"
 #include "isph/state.h"
 #include "out_csv.h"
-#include "out_png.h"
 #include "out_vtk.h"
 #include "outfile.h"
 #include "simdata.h"
 
 #define FRAME_COLUMNS 10
 
-void isph_run_image_size(const isph_params *p, int *width, int *height) {
-  isph_real w = p->domain[2] - p->domain[0], h = p->domain[3] - p->domain[1];
-  isph_real rows = (isph_real)p->png_width * h / w + ISPH_R(0.5);
-  *width = p->png_width;
-  /* clamped before the conversion: a slender domain gives a ratio no int holds */
-  if (!(rows >= 16)) *height = 16;
-  else if (rows > ISPH_PNG_MAX_SIDE) *height = ISPH_PNG_MAX_SIDE;
-  else *height = (int)rows;
-}
+void isph_run_image_size(const isph_params *p, int *width, int *height) { isph_frame_size(p, width, height); }
+
+size_t isph_run_image_bytes(const isph_params *p) { return isph_frame_bytes(p); }
 
 isph_status isph_frames_list(isph_run_state *rs, double t, const char *file, isph_error *err) {
   if (rs->nframes >= ISPH_MAX_FRAMES)
@@ -88,21 +82,25 @@ static isph_status index_body(isph_writer *w, isph_sim *s, const void *ctx, isph
 
 static isph_status png_body(isph_writer *w, isph_sim *s, const void *ctx, isph_error *err) {
   const isph_run_options *o = (const isph_run_options *)ctx;
-  isph_real *val = s->us, vmax = 0; /* u* is free scratch between steps */
-  int width, height, i;
-  isph_status st;
-  isph_run_image_size(&s->prm, &width, &height);
+  isph_real *val = s->us; /* u* is free scratch between steps */
+  isph_frame_view v;
+  int i, f = s->prm.png_field;
   for (i = 0; i < s->n; i++) {
-    val[i] = s->prm.png_field == ISPH_PNG_SPEED ? isph_sqrt(s->u[i] * s->u[i] + s->v[i] * s->v[i]) : s->p[i];
-    if (s->prm.png_field == ISPH_PNG_CONCENTRATION) val[i] = s->c && i < s->n_fluid ? s->c[i] : 0; /* C in [0, 1] */
-    if (i < s->n_fluid && val[i] > vmax) vmax = val[i];
+    val[i] = f == ISPH_PNG_SPEED        ? isph_sqrt(s->u[i] * s->u[i] + s->v[i] * s->v[i])
+             : f == ISPH_PNG_VELOCITY_X ? s->u[i]
+             : f == ISPH_PNG_VELOCITY_Y ? s->v[i]
+                                        : s->p[i];
+    if (f == ISPH_PNG_CONCENTRATION) val[i] = s->c && i < s->n_fluid ? s->c[i] : 0; /* C in [0, 1] */
   }
-  if (s->prm.png_field == ISPH_PNG_CONCENTRATION) vmax = 1;
-  st = isph_png_render(o->image, width, height, s->prm.domain, s->n, s->x, s->y, val, 0, vmax, s->kind,
-                       s->prm.dx / 2, err);
-  if (!st) st = isph_png_colorbar(o->image, width, height, width - 18, 8, 10, height / 3, err);
-  if (!st) st = isph_png_write(w, o->image, width, height, err);
-  return st;
+  v.p = &s->prm;
+  v.n = s->n;
+  v.x = s->x;
+  v.y = s->y;
+  v.value = val;
+  v.kind = s->kind;
+  v.t = s->t;
+  v.step = s->step;
+  return isph_frame_png(w, &v, o->image, o->image_bytes, err);
 }
 
 static void to_writer(void *w, const void *bytes, size_t n) { isph_writer_bytes((isph_writer *)w, bytes, n); }

@@ -17,14 +17,18 @@
 #define PERM_NAMES "seed", "kozeny_carman"
 #define DRAG_NAMES "pointwise", "blended"
 #define INIT_NAMES "rest", "taylor_green", "strain"
-#define PNG_NAMES "pressure", "speed", "concentration"
+#define PNG_NAMES "pressure", "speed", "concentration", "velocity_x", "velocity_y"
+#define EXTENT_NAMES "scene", "domain"
+#define MAP_NAMES "auto", "sequential", "diverging"
 #define PROJ_NAMES "compact", "exact"
 
 #define CHOICES2(...) JOIN2_(__VA_ARGS__)
 #define CHOICES3(...) JOIN3_(__VA_ARGS__)
+#define CHOICES5(...) JOIN5_(__VA_ARGS__)
 #define CHOICES6(...) JOIN6_(__VA_ARGS__)
 #define JOIN2_(a, b) a "|" b
 #define JOIN3_(a, b, c) a "|" b "|" c
+#define JOIN5_(a, b, c, d, e) a "|" b "|" c "|" d "|" e
 #define JOIN6_(a, b, c, d, e, f) a "|" b "|" c "|" d "|" e "|" f
 
 static const char *const kernel_names[] = {KERNEL_NAMES};
@@ -49,7 +53,12 @@ static const char *const drag_texts[] = {"pointwise", "blended with the zone ind
 static const char *const init_names[] = {INIT_NAMES};
 static const char *const init_texts[] = {"at rest", "Taylor-Green vortex", "pure strain about disc.1"};
 static const char *const png_names[] = {PNG_NAMES};
-static const char *const png_texts[] = {"pressure", "speed", "concentration"};
+static const char *const png_texts[] = {"pressure", "speed", "concentration", "velocity u", "velocity v"};
+static const char *const extent_names[] = {EXTENT_NAMES};
+static const char *const extent_texts[] = {"the walls' and the fluid's extent", "the whole domain"};
+static const char *const map_names[] = {MAP_NAMES};
+static const char *const map_texts[] = {"viridis, or cool-warm for signed fields", "viridis",
+                                        "cool-warm, symmetric about 0"};
 static const char *const proj_names[] = {PROJ_NAMES};
 static const char *const proj_texts[] = {"compact Laplacian (ppe.c)", "exact, D G with G the adjoint of D (projection.c)"};
 
@@ -66,6 +75,8 @@ CHECK_TABLES(drag_names, drag_texts, ISPH_DRAG_COUNT);
 CHECK_TABLES(init_names, init_texts, ISPH_INIT_COUNT);
 CHECK_TABLES(png_names, png_texts, ISPH_PNG_FIELD_COUNT);
 CHECK_TABLES(proj_names, proj_texts, ISPH_PROJ_COUNT);
+CHECK_TABLES(extent_names, extent_texts, ISPH_PNG_EXTENT_COUNT);
+CHECK_TABLES(map_names, map_texts, ISPH_PNG_MAP_COUNT);
 
 typedef struct choice_table {
   const char *const *names, *const *texts;
@@ -77,7 +88,8 @@ static const choice_table choices[] = {
     {fs_names, fs_texts, ISPH_FS_COUNT},                {pgrad_names, pgrad_texts, ISPH_PGRAD_COUNT},
     {perm_names, perm_texts, ISPH_PERM_COUNT},          {drag_names, drag_texts, ISPH_DRAG_COUNT},
     {init_names, init_texts, ISPH_INIT_COUNT},          {png_names, png_texts, ISPH_PNG_FIELD_COUNT},
-    {proj_names, proj_texts, ISPH_PROJ_COUNT},
+    {proj_names, proj_texts, ISPH_PROJ_COUNT},          {extent_names, extent_texts, ISPH_PNG_EXTENT_COUNT},
+    {map_names, map_texts, ISPH_PNG_MAP_COUNT},
 };
 ISPH_STATIC_ASSERT(COUNT_OF(choices) == ISPH_CHOICE_COUNT, choices_count);
 
@@ -223,8 +235,17 @@ static const isph_key keys[] = {
     INT("capacity.neighbours", neighbours, ISPH_NEIGHBOURS_PER_PARTICLE, 1, 1024, "-",
         "neighbour-pool entries per particle (mean, self included)"),
     INT("output.png_width", png_width, 640, 16, 8192, "pixels", "PNG snapshot width"),
-    ENUM("output.png_field", png_field, ISPH_PNG_PRESSURE, CHOICES3(PNG_NAMES),
+    ENUM("output.png_field", png_field, ISPH_PNG_PRESSURE, CHOICES5(PNG_NAMES),
          "what the PNG snapshot colours (concentration: 0..1, 0 in one-fluid scenes)"),
+    BOOL("output.png_labels", png_labels, 1, "PNG frames with axes in metres, time and step, and a colour bar with numbers"),
+    ENUM("output.png_extent", png_extent, ISPH_PNG_EXTENT_SCENE, CHOICES2(EXTENT_NAMES),
+         "PNG frames show the walls' and the fluid's extent (the whole domain in a scene without walls), or the domain"),
+    ENUM("output.png_map", png_map, ISPH_PNG_MAP_AUTO, CHOICES3(MAP_NAMES),
+         "colour map: viridis, or cool-warm symmetric about 0 (auto: cool-warm for velocity_x, velocity_y, and the "
+         "pressure of a closed box, solver.free_surface = none)"),
+    VEC2("output.png_range", png_range, 0, 0, -1e9, 1e9, "field's unit",
+         "colour range lo hi of the PNG frames (lo = hi: each frame's own, its fluid's values without the 0.5 % at "
+         "each end)"),
 };
 
 /* The numbered keys: fluid, disc, wall, scalar and porous (ISPH_MAX_RECTS

@@ -18,8 +18,9 @@ typedef struct isph_run_options {
   int formats;          /* ISPH_OUT_* bits */
   int quiet;            /* no progress lines */
   int series;           /* write series.csv (one row per step) */
-  unsigned char *image; /* PNG pixel buffer of image_bytes (caller-owned), or NULL; with ISPH_OUT_PNG it
-                         * must hold width x height x 3 bytes (isph_run_image_size), else ISPH_E_CAPACITY */
+  unsigned char *image; /* PNG buffer of image_bytes (caller-owned), or NULL; with ISPH_OUT_PNG it must hold
+                         * width x height x 3 bytes (isph_run_image_size), else ISPH_E_CAPACITY, and with
+                         * isph_run_image_bytes the frames are compressed */
   unsigned long image_bytes;
   /* s holds a state read from a frame (isph_state_read): continue what dir holds of the run that wrote
    * it: frames.csv / frames.pvd keep their rows up to the state's time and the frame numbering goes on
@@ -50,8 +51,13 @@ typedef struct isph_run_state {
   int restored;       /* s was put back to the start of the failing step (o->backup) */
 } isph_run_state;
 
-/* Image size of the PNG snapshot for the case (height follows the domain,
- * clamped to [16, ISPH_PNG_MAX_SIDE]). */
+/* Image size of the PNG frames of the case: output.png_width wide, the
+ * height from the extent shown (output.png_extent) and the labels' margins,
+ * clamped to ISPH_PNG_MAX_SIDE (src/frame.h). */
 void isph_run_image_size(const isph_params *p, int *width, int *height);
+/* Bytes of a PNG buffer (isph_run_options.image) that gives compressed
+ * frames: the pixels and the compressor's work memory; a buffer of only the
+ * width x height x 3 pixels gives frames in stored blocks. */
+size_t isph_run_image_bytes(const isph_params *p);
 
 #endif

@@ -76,8 +76,23 @@ typedef enum isph_png_field { /* output.png_field */
   ISPH_PNG_PRESSURE = 0,
   ISPH_PNG_SPEED = 1,
   ISPH_PNG_CONCENTRATION = 2, /* 0..1; 0 in one-fluid scenes */
+  ISPH_PNG_VELOCITY_X = 3,
+  ISPH_PNG_VELOCITY_Y = 4,
   ISPH_PNG_FIELD_COUNT
 } isph_png_field;
+
+typedef enum isph_png_extent { /* output.png_extent: what the PNG frames show (src/frame.h) */
+  ISPH_PNG_EXTENT_SCENE = 0,  /* the walls' and the fluid's extent (the domain in a scene without walls) */
+  ISPH_PNG_EXTENT_DOMAIN = 1,
+  ISPH_PNG_EXTENT_COUNT
+} isph_png_extent;
+
+typedef enum isph_png_map { /* output.png_map: the colour map of the PNG frames */
+  ISPH_PNG_MAP_AUTO = 0,       /* diverging for the velocity components and a closed box's pressure */
+  ISPH_PNG_MAP_SEQUENTIAL = 1, /* viridis */
+  ISPH_PNG_MAP_DIVERGING = 2,  /* cool-warm, symmetric about 0 */
+  ISPH_PNG_MAP_COUNT
+} isph_png_map;
 
 /* The enumerated keys, for isph_params_choice. */
 typedef enum isph_choice {
@@ -90,6 +105,8 @@ typedef enum isph_choice {
   ISPH_CHOICE_INIT_FLOW,
   ISPH_CHOICE_PNG_FIELD,
   ISPH_CHOICE_PROJECTION,
+  ISPH_CHOICE_PNG_EXTENT,
+  ISPH_CHOICE_PNG_MAP,
   ISPH_CHOICE_COUNT
 } isph_choice;
 
@@ -176,8 +193,12 @@ typedef struct isph_params {
   /* capacities */
   int neighbours;          /* neighbour-pool entries per particle (mean) */
   /* output */
-  int png_width;           /* PNG snapshot width [pixels]; height from the domain */
+  int png_width;           /* PNG snapshot width [pixels]; height from the extent shown */
   int png_field;           /* isph_png_field */
+  int png_labels;          /* axes, time and step, colour bar with numbers (src/frame.h); 0: the bare picture */
+  int png_extent;          /* isph_png_extent */
+  int png_map;             /* isph_png_map */
+  isph_real png_range[2];  /* colour range lo hi [field's unit]; lo == hi: each frame's (src/frame.h) */
 } isph_params;
 
 /* ---- reading a case (src/case.c) -------------------------------------------- */
@@ -186,7 +207,7 @@ typedef struct isph_params {
  * wall, scalar, porous: ISPH_MAX_RECTS entries each; probe, gauge:
  * ISPH_MAX_PROBES each) add one slot per entry (src/keys.c checks its table
  * against this count at compile time). */
-#define ISPH_PARAMS_SINGLE_KEYS 58
+#define ISPH_PARAMS_SINGLE_KEYS 62
 /* Ints of the line table isph_params_load fills: the line of each key. */
 #define ISPH_PARAMS_LINES (ISPH_PARAMS_SINGLE_KEYS + 5 * ISPH_MAX_RECTS + 2 * ISPH_MAX_PROBES)
 

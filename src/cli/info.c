@@ -29,7 +29,7 @@ static void model_line(const isph_plan_model *m, size_t total) {
 
 int cli_info(const cli *c, const isph_params *p, isph_error *err) {
   static isph_plan plan; /* large: not on the stack */
-  int n, k;
+  int n, k, fw, fh;
   if (isph_sim_plan(p, &plan, err) != ISPH_OK) return cli_report(err);
   n = plan.n_fluid + plan.n_wall;
   printf("case %s\n", c->case_file);
@@ -48,6 +48,10 @@ int cli_info(const cli *c, const isph_params *p, isph_error *err) {
          (double)plan.total / 1048576.0, (double)plan.total / (double)n);
   printf("bytes per model:\n");
   for (k = 0; k < ISPH_MODEL_COUNT; k++) model_line(&plan.model[k], plan.total);
+  isph_run_image_size(p, &fw, &fh);
+  printf("PNG frames: %d x %d pixels; isph run gives them a buffer of %lu bytes (the pixels and the\n"
+         "PNG compressor's work memory)\n",
+         fw, fh, (unsigned long)isph_run_image_bytes(p));
   printf("isph run also keeps a copy of the state from the start of each step, for the last good state\n"
          "of a failed run: %lu bytes (%.1f %% of the arena)\n",
          (unsigned long)plan.snapshot, 100.0 * (double)plan.snapshot / (double)plan.total);

@@ -53,7 +53,7 @@ int cli_simulate(const cli *c, const isph_params *p, isph_error *err, int finger
   char dir[ISPH_RUN_PATH_MAX];
   size_t bytes;
   void *arena, *backup = NULL;
-  int w, h, rc = 0;
+  int rc = 0;
   isph_status st = isph_sim_bytes(p, &bytes, err);
   if (st) return cli_report(err);
   arena = malloc(bytes);
@@ -71,8 +71,7 @@ int cli_simulate(const cli *c, const isph_params *p, isph_error *err, int finger
   o.formats = fingerprint ? 0 : c->formats;
   o.quiet = c->quiet || fingerprint;
   o.series = !fingerprint;
-  isph_run_image_size(p, &w, &h);
-  o.image_bytes = (unsigned long)w * (unsigned long)h * 3;
+  o.image_bytes = (unsigned long)isph_run_image_bytes(p); /* the pixels and the PNG compressor's memory */
   o.image = (o.formats & ISPH_OUT_PNG) ? malloc(o.image_bytes) : NULL;
   o.restart = c->restart != NULL;
   o.backup_bytes = isph_state_snapshot_bytes(sim);

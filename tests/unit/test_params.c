@@ -50,7 +50,9 @@ static void test_choices_agree(void **state) {
                {"porous.permeability", ISPH_CHOICE_PERMEABILITY, ISPH_PERM_COUNT},
                {"porous.drag", ISPH_CHOICE_POROUS_DRAG, ISPH_DRAG_COUNT},
                {"init.flow", ISPH_CHOICE_INIT_FLOW, ISPH_INIT_COUNT},
-               {"output.png_field", ISPH_CHOICE_PNG_FIELD, ISPH_PNG_FIELD_COUNT}};
+               {"output.png_field", ISPH_CHOICE_PNG_FIELD, ISPH_PNG_FIELD_COUNT},
+               {"output.png_extent", ISPH_CHOICE_PNG_EXTENT, ISPH_PNG_EXTENT_COUNT},
+               {"output.png_map", ISPH_CHOICE_PNG_MAP, ISPH_PNG_MAP_COUNT}};
   int nkeys, e, v;
   const isph_key *keys = isph_params_keys(&nkeys);
   (void)state;
