@@ -315,7 +315,7 @@ static int bar_row(double v, const isph_frame_colours *c, int n) {
 
 static void colour_bar(const isph_canvas *cv, const isph_frame_layout *l, const isph_frame_colours *c, int field) {
   int s = l->scale, bx = l->x0 + l->w + BAR_GAP * s, bw = BAR_W * s, n = l->h, j, k;
-  int lx = bx + bw + 3 * s + 2 * s, half = ISPH_FONT_ASCENT * s / 2, gap = 2 * isph_font_height(s), widest = 0;
+  int lx = bx + bw + 3 * s + 2 * s, half = ISPH_FONT_ASCENT * s / 2, gap = 2 * isph_font_height(s), widest = 0, last = -1;
   isph_ticks tk;
   char b[ISPH_NUMBER_MAX];
   for (j = 0; j < n; j++) { /* row j shows the value at its fraction (n - 1 - j) / (n - 1) of the range */
@@ -333,11 +333,12 @@ static void colour_bar(const isph_canvas *cv, const isph_frame_layout *l, const 
   text(cv, lx, l->y0 + n - s - half, b, s, 0);
   if (isph_font_width(b, s) > widest) widest = isph_font_width(b, s);
   /* round ticks between, where their labels clear the ends' */
-  isph_ticks_linear(c->lo, c->hi, 3, &tk);
+  isph_ticks_linear(c->lo, c->hi, 4, &tk);
   for (k = 0; k < tk.n; k++) {
     int row = bar_row(isph_ticks_value(&tk, k), c, n);
     isph_canvas_rect(cv, bx + bw, l->y0 + row, bx + bw + 3 * s, l->y0 + row + s, ISPH_FRAME_INK);
-    if (row < gap || row > n - 1 - gap) continue;
+    if (row < gap || row > n - 1 - gap || (last >= 0 && last - row < gap / 2 + s)) continue;
+    last = row;
     isph_ticks_label(&tk, k, b);
     text(cv, lx, l->y0 + row - half, b, s, 0);
     if (isph_font_width(b, s) > widest) widest = isph_font_width(b, s);
