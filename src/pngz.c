@@ -50,36 +50,58 @@ static int paeth(int a, int b, int c) {
   return pb <= pc ? b : c;
 }
 
-/* Byte k of row `cur` filtered by `type` (`up` is the row above, NULL on the first). */
-static unsigned char filtered(int type, const unsigned char *cur, const unsigned char *up, size_t k) {
-  int x = cur[k], a = k >= 3 ? cur[k - 3] : 0, b = up ? up[k] : 0, c = (up && k >= 3) ? up[k - 3] : 0;
-  switch (type) {
-  case 1: return (unsigned char)(x - a);
-  case 2: return (unsigned char)(x - b);
-  case 3: return (unsigned char)(x - (a + b) / 2);
-  case 4: return (unsigned char)(x - paeth(a, b, c));
-  default: return (unsigned char)x;
+/* Row `cur` filtered by `type` into out (n >= 3 bytes; `up` is the row
+ * above, NULL on the first: then it reads as zeros). The first pixel, which
+ * has no left neighbour, is done apart, so the loops have no tests. */
+static void filter_row(int type, const unsigned char *cur, const unsigned char *up, size_t n, unsigned char *out) {
+  size_t k;
+  if (type == 0 || (type == 2 && !up)) { /* None, or Up on the first row */
+    for (k = 0; k < n; k++) out[k] = cur[k];
+    return;
+  }
+  if (type == 2) { /* Up */
+    for (k = 0; k < n; k++) out[k] = (unsigned char)(cur[k] - up[k]);
+    return;
+  }
+  for (k = 0; k < 3; k++) /* left neighbour a = 0 (and up-left c = 0) */
+    out[k] = (unsigned char)(cur[k] - (type == 1 ? 0 : type == 3 ? (up ? up[k] : 0) / 2 : (up ? up[k] : 0)));
+  if (type == 1 || (type == 4 && !up)) { /* Sub; Paeth with b = c = 0 predicts a */
+    for (k = 3; k < n; k++) out[k] = (unsigned char)(cur[k] - cur[k - 3]);
+  } else if (type == 3 && !up) {
+    for (k = 3; k < n; k++) out[k] = (unsigned char)(cur[k] - cur[k - 3] / 2);
+  } else if (type == 3) { /* Average */
+    for (k = 3; k < n; k++) out[k] = (unsigned char)(cur[k] - (cur[k - 3] + up[k]) / 2);
+  } else { /* Paeth */
+    for (k = 3; k < n; k++) out[k] = (unsigned char)(cur[k] - paeth(cur[k - 3], up[k], up[k - 3]));
   }
 }
 
-/* The filter type of the row whose filtered bytes, read as signed, have the
- * smallest sum of magnitudes (the first of equal sums). */
-static int choose(const unsigned char *cur, const unsigned char *up, size_t n) {
-  unsigned long best = 0;
-  int type, choice = 0;
+/* Sum of the filtered bytes read as signed, |-128..127|. */
+static unsigned long magnitude(const unsigned char *f, size_t n) {
+  unsigned long sum = 0;
+  size_t k;
+  for (k = 0; k < n; k++) sum += (unsigned long)(f[k] < 128 ? f[k] : 256 - f[k]);
+  return sum;
+}
+
+/* The row filtered by the type of the five whose bytes have the smallest
+ * sum of magnitudes (the first of equal sums): rows[0] and rows[1] hold a
+ * filter type and n bytes each; returns the one that holds the choice. */
+static unsigned char *choose(const unsigned char *cur, const unsigned char *up, size_t n, unsigned char *rows[2]) {
+  unsigned long least = 0;
+  int type, best = 0, trial = 1;
   for (type = 0; type < 5; type++) {
-    unsigned long sum = 0;
-    size_t k;
-    for (k = 0; k < n; k++) {
-      int v = filtered(type, cur, up, k);
-      sum += (unsigned long)(v < 128 ? v : 256 - v);
-    }
-    if (type == 0 || sum < best) {
-      best = sum;
-      choice = type;
+    unsigned long sum;
+    filter_row(type, cur, up, n, rows[trial] + 1);
+    sum = magnitude(rows[trial] + 1, n);
+    if (type == 0 || sum < least) {
+      least = sum;
+      rows[trial][0] = (unsigned char)type;
+      best = trial;
+      trial = 1 - trial;
     }
   }
-  return choice;
+  return rows[best];
 }
 
 /* ---- IDAT chunks of the compressed stream ------------------------------- */
@@ -110,15 +132,15 @@ static void idat_put(void *ctx, const unsigned char *bytes, size_t n) {
 }
 
 size_t isph_pngz_work_bytes(int width) {
-  return isph_deflate_work_bytes() + ISPH_PNGZ_IDAT + 1u + 3u * (size_t)(width > 0 ? width : 0);
+  return isph_deflate_work_bytes() + ISPH_PNGZ_IDAT + 2u * (1u + 3u * (size_t)(width > 0 ? width : 0));
 }
 
 isph_status isph_pngz_write(isph_writer *w, const unsigned char *rgb, int width, int height, void *work,
                             size_t work_bytes, isph_error *err) {
   isph_deflate z;
   idat_sink sink;
-  unsigned char *row;
-  size_t n = 3u * (size_t)width, k;
+  unsigned char *rows[2];
+  size_t n = 3u * (size_t)width;
   int j;
   if (!rgb || !work || width < 1 || height < 1 || width > ISPH_PNG_MAX_SIDE || height > ISPH_PNG_MAX_SIDE ||
       work_bytes < isph_pngz_work_bytes(width))
@@ -130,15 +152,13 @@ isph_status isph_pngz_write(isph_writer *w, const unsigned char *rgb, int width,
   sink.w = w;
   sink.buf = (unsigned char *)work + isph_deflate_work_bytes();
   sink.len = 0;
-  row = sink.buf + ISPH_PNGZ_IDAT;
   isph_pngz_head(w, width, height);
   isph_deflate_begin(&z, work, idat_put, &sink);
+  rows[0] = sink.buf + ISPH_PNGZ_IDAT;
+  rows[1] = rows[0] + n + 1;
   for (j = 0; j < height; j++) {
     const unsigned char *cur = rgb + (size_t)j * n, *up = j > 0 ? cur - n : NULL;
-    int type = choose(cur, up, n);
-    row[0] = (unsigned char)type;
-    for (k = 0; k < n; k++) row[1 + k] = filtered(type, cur, up, k);
-    isph_deflate_put(&z, row, n + 1);
+    isph_deflate_put(&z, choose(cur, up, n, rows), n + 1);
   }
   isph_deflate_end(&z);
   if (sink.len > 0) isph_pngz_chunk(w, "IDAT", sink.buf, sink.len);
