@@ -246,6 +246,9 @@ static const isph_key keys[] = {
     VEC2("output.png_range", png_range, 0, 0, -1e9, 1e9, "field's unit",
          "colour range lo hi of the PNG frames (lo = hi: each frame's own, its fluid's values without the 0.5 % at "
          "each end)"),
+    BOOL("output.animation", animation, 1,
+         "after a run with PNG frames, DIR/animation.png: the frames listed in frames.csv as one animated PNG"),
+    REAL("output.animation_delay", animation_delay, 0.2, 0.01, 60, "s", "time each frame of the animation is shown"),
 };
 
 /* The numbered keys: fluid, disc, wall, scalar and porous (ISPH_MAX_RECTS

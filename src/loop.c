@@ -1,12 +1,13 @@
 /* The run loop, isph_run (isph/run.h): steps from the current state to time.end, each
  * followed by the domain check, its series row and, when one is due, a
- * frame; progress on the log. The files are frames.c's and series.c's, a
- * continued run's reading back restart.c's, and what happens on a failure
- * failure.c's. */
+ * frame; progress on the log; at the end the animation of the PNG frames.
+ * The files are frames.c's, series.c's and apng.c's, a continued run's
+ * reading back restart.c's, and what happens on a failure failure.c's. */
 #include "isph/run.h"
 
 #include <string.h>
 
+#include "apng.h"
 #include "failure.h"
 #include "frames.h"
 #include "isph/state.h"
@@ -177,5 +178,6 @@ isph_status isph_run(isph_sim *s, const isph_run_options *o, isph_run_state *rs,
     isph_status sc = isph_writer_close(&series, st ? NULL : err);
     if (!st && sc) st = isph_failure_output(s, o, rs, sc);
   }
+  if (!st) st = isph_apng_after_run(o->dir, &s->prm, o->formats, err); /* the frames as one animated PNG */
   return st;
 }

@@ -199,6 +199,8 @@ typedef struct isph_params {
   int png_extent;          /* isph_png_extent */
   int png_map;             /* isph_png_map */
   isph_real png_range[2];  /* colour range lo hi [field's unit]; lo == hi: each frame's (src/frame.h) */
+  int animation;           /* DIR/animation.png (APNG of the PNG frames) at the end of a run */
+  isph_real animation_delay; /* [s] each frame of the animation is shown */
 } isph_params;
 
 /* ---- reading a case (src/case.c) -------------------------------------------- */
@@ -207,7 +209,7 @@ typedef struct isph_params {
  * wall, scalar, porous: ISPH_MAX_RECTS entries each; probe, gauge:
  * ISPH_MAX_PROBES each) add one slot per entry (src/keys.c checks its table
  * against this count at compile time). */
-#define ISPH_PARAMS_SINGLE_KEYS 62
+#define ISPH_PARAMS_SINGLE_KEYS 64
 /* Ints of the line table isph_params_load fills: the line of each key. */
 #define ISPH_PARAMS_LINES (ISPH_PARAMS_SINGLE_KEYS + 5 * ISPH_MAX_RECTS + 2 * ISPH_MAX_PROBES)
 

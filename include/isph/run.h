@@ -4,7 +4,9 @@
  * port's byte sinks, each written to NAME.tmp and renamed into place, so a
  * crash mid-write never leaves a truncated file under its final name, and
  * the frames.csv / frames.pvd index, rewritten after each frame, only ever
- * lists complete frames.
+ * lists complete frames. A run with PNG frames ends by writing the frames
+ * its index lists as one animated PNG, DIR/animation.png (output.animation,
+ * output.animation_delay; isph/pictures.h makes it again).
  *
  * When a step fails (NaN or infinity, CG breakdown or no convergence, a
  * particle leaving the domain, the time step below time.dt_min, a pool

@@ -13,6 +13,8 @@ const char cli_usage[] =
     "  info CASE         memory plan (bytes, total and per particle), models, capacities\n"
     "  check CASE        read and check the case file only\n"
     "  fingerprint CASE  run and print the 64-bit hash of the final binary state\n"
+    "  animate DIR       DIR/animation.png from the PNG frames listed in DIR/frames.csv\n"
+    "      --delay S     seconds per frame (default 0.2)\n"
     "\n"
     "Options:\n"
     "  -o, --output DIR      output folder (created if missing; default: out/<case name>)\n"
@@ -30,7 +32,8 @@ const char cli_usage[] =
     "      --version         version and build precision\n"
     "\n"
     "Outputs in DIR: frame_NNNNNN.{csv,bin,vtp,png}, frames.pvd (ParaView), frames.csv,\n"
-    "series.csv (one row per step). Progress and errors go to stderr.\n"
+    "series.csv (one row per step), animation.png (the PNG frames animated).\n"
+    "Progress and errors go to stderr.\n"
     "A failed run writes the last good state as frame_failed.bin (.csv) and the\n"
     "offending particle with its neighbours as frame_failed_particles.vtp.\n"
     "Exit status: 0 ok, 1 the run failed, 2 usage or case-file error.\n";

@@ -31,4 +31,9 @@ int cli_info(const cli *c, const isph_params *p, isph_error *err);
 /* isph run (fingerprint 0) and isph fingerprint (1). */
 int cli_simulate(const cli *c, const isph_params *p, isph_error *err, int fingerprint);
 
+/* The commands on an output folder rather than a case: each takes the
+ * arguments after its name and returns the exit status (0 ok, 1 failed,
+ * 2 usage or input). isph animate DIR (animate.c). */
+int cli_animate(int argc, char **argv);
+
 #endif
