@@ -8,7 +8,7 @@
 #include "isph/ledger.h"   /* the energy ledger of a step */
 #include "isph/output.h"   /* what a run writes: formats, options, run state */
 #include "isph/params.h"   /* the parameters of a case, reading and checking a case */
-#include "isph/pictures.h" /* pictures of an output folder: the animation */
+#include "isph/pictures.h" /* pictures of an output folder: plots, the animation */
 #include "isph/real.h"     /* isph_real: float or double */
 #include "isph/run.h"      /* a whole run: frames, series, failures, restarts */
 #include "isph/sim.h"      /* the simulation: set-up, memory plan, steps, view */

@@ -33,7 +33,8 @@ int cli_simulate(const cli *c, const isph_params *p, isph_error *err, int finger
 
 /* The commands on an output folder rather than a case: each takes the
  * arguments after its name and returns the exit status (0 ok, 1 failed,
- * 2 usage or input). isph animate DIR (animate.c). */
+ * 2 usage or input): isph plot DIR (plot.c), isph animate DIR (animate.c). */
+int cli_plot(int argc, char **argv);
 int cli_animate(int argc, char **argv);
 
 #endif

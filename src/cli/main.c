@@ -1,7 +1,7 @@
 /* isph: the command line (POSIX). It reads the case file, sizes and
  * allocates the one arena, and hands everything else to the library through
- * its public headers (cli.h); the commands on an output folder (isph
- * animate) take their own arguments. Exit status: 0 ok, 1 run failed, 2 usage or
+ * its public headers (cli.h); the commands on an output folder (isph plot,
+ * isph animate) take their own arguments. Exit status: 0 ok, 1 run failed, 2 usage or
  * case-file error. */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
@@ -59,6 +59,7 @@ int main(int argc, char **argv) {
     if (strcmp(argv[i], "--print-defaults") == 0)
       return isph_params_write_defaults("/dev/stdout", &err) == ISPH_OK ? 0 : cli_report(&err);
   }
+  if (argc > 1 && strcmp(argv[1], "plot") == 0) return cli_plot(argc - 2, argv + 2);
   if (argc > 1 && strcmp(argv[1], "animate") == 0) return cli_animate(argc - 2, argv + 2);
   rc = cli_parse(argc, argv, &c);
   if (rc) return rc;

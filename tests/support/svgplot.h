@@ -1,9 +1,10 @@
-/* A small SVG writer for log-log scatter panels (error against cost) with
- * the Pareto front marked; no libraries (tests and drivers only). */
+/* Log-log scatter panels (error against cost) with the Pareto front marked,
+ * for make tradeoff: points and front on the plot writer of the library
+ * (src/plot.h), which draws them as SVG (or as a raster). */
 #ifndef ISPH_SVGPLOT_H
 #define ISPH_SVGPLOT_H
 
-#include <stdio.h>
+#include "plot.h"
 
 /* Errors within this relative distance count as equal on the front (the
  * same run at another CG tolerance differs in the last digits only). */
@@ -22,16 +23,12 @@ typedef struct svg_point {
   int front;    /* 1: on the Pareto front (ringed, joined by a staircase) */
 } svg_point;
 
-/* Open a document of w x h pixels (false on an I/O error). */
-int svg_begin(FILE *f, int w, int h);
 /* One panel at (x0, y0), w x h pixels: log-log axes spanning the data by
  * whole decades, title, axis labels, the points, the front as a staircase,
- * and dashed horizontal lines at the levels[nlevels] (labelled). */
-void svg_panel(FILE *f, double x0, double y0, double w, double h, const char *title, const char *xlabel,
+ * and dashed horizontal lines at the levels[nlevels] (labelled in %). */
+void svg_panel(isph_plot_surface *s, double x0, double y0, double w, double h, const char *title, const char *xlabel,
                const char *ylabel, const svg_point *pt, int n, const double *levels, int nlevels);
 /* A legend row of coloured dots with names[ngroups] at (x0, y0). */
-void svg_legend(FILE *f, double x0, double y0, const char *const *names, int ngroups);
-/* Close the document; returns 0, or -1 if any write failed. */
-int svg_end(FILE *f);
+void svg_legend(isph_plot_surface *s, double x0, double y0, const char *const *names, int ngroups);
 
 #endif

@@ -135,7 +135,10 @@ int main(int argc, char **argv) {
   int nruns[TO_NCASES] = {0, 0, 0, 0}, quick = 0, series = 0, c, i, a, list = 0, collect = 0, one_c = -1, one_i = -1;
   const char *dir = "out/tradeoff", *only = NULL;
   char path[512], buf[160];
-  FILE *csv, *svg, *md;
+  FILE *csv, *md;
+  isph_writer svg;
+  isph_plot_surface surface;
+  isph_error werr;
   double slope[TO_NCASES];
   for (a = 1; a < argc; a++) {
     if (!strcmp(argv[a], "--quick")) quick = 1;
@@ -205,7 +208,8 @@ int main(int argc, char **argv) {
 
   /* the picture: one panel per case */
   snprintf(path, sizeof path, "%s/tradeoff.svg", dir);
-  if (!(svg = fopen(path, "w")) || !svg_begin(svg, 960, 760)) return 1;
+  if (isph_writer_open(&svg, path, &werr) != ISPH_OK) return 1;
+  isph_plot_svg_begin(&surface, &svg, 960, 760);
   for (c = 0; c < TO_NCASES; c++) {
     svg_point pt[MAX_RUNS];
     char title[160];
@@ -216,11 +220,12 @@ int main(int argc, char **argv) {
       pt[i].front = runs[c][i].front;
     }
     snprintf(title, sizeof title, "%s: %s", to_cases[c].name, short_metric[c]);
-    svg_panel(svg, (c % 2) * 480.0, (c / 2) * 360.0, 480, 360, title, "wall time of the run [s]", "relative error",
+    svg_panel(&surface, (c % 2) * 480.0, (c / 2) * 360.0, 480, 360, title, "wall time of the run [s]", "relative error",
               pt, nruns[c], targets, 3);
   }
-  svg_legend(svg, 20, 745, group_name, NGROUPS);
-  if (svg_end(svg) || fclose(svg)) return 1;
+  svg_legend(&surface, 20, 745, group_name, NGROUPS);
+  isph_plot_svg_end(&surface);
+  if (isph_writer_close(&svg, &werr) != ISPH_OK) return 1;
 
   /* convergence: error against dx over the three resolutions (Wendland, tol 1e-8, dt x 1) */
   printf("\nconvergence (Wendland, tol 1e-8, dt x 1): error against particle spacing\n");

@@ -1,4 +1,5 @@
-/* The Pareto front and the SVG writer of make tradeoff (tests/support/svgplot.c). */
+/* The Pareto front and the panels of make tradeoff (tests/support/svgplot.c, on the
+ * plot writer src/plot.c). */
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -8,6 +9,7 @@
 #include <string.h>
 #include <cmocka.h>
 
+#include "fake_port.h"
 #include "svgplot.h"
 
 /* (cost, err): the front is the staircase of the non-dominated points. */
@@ -28,26 +30,33 @@ static void test_panel(void **state) {
   const svg_point pt[4] = {{0.1, 0.2, 0, 1}, {1, 0.05, 1, 1}, {10, 0.5, 2, 0}, {0, 0.1, 0, 0}};
   const double levels[1] = {0.1};
   char buf[16384];
-  size_t len;
   int circles = 0, rings = 0;
   const char *p;
-  FILE *f = tmpfile();
+  const fake_file *f;
+  isph_writer w;
+  isph_plot_surface s;
+  isph_error err;
   (void)state;
+  fake_port_reset();
+  assert_int_equal(isph_writer_open(&w, "panel.svg", &err), ISPH_OK);
+  isph_plot_svg_begin(&s, &w, 480, 360);
+  svg_panel(&s, 0, 0, 480, 360, "a < b & c", "x", "y", pt, 4, levels, 1);
+  isph_plot_svg_end(&s);
+  assert_int_equal(isph_writer_close(&w, &err), ISPH_OK);
+  f = fake_port_file("panel.svg");
   assert_non_null(f);
-  assert_true(svg_begin(f, 480, 360));
-  svg_panel(f, 0, 0, 480, 360, "a < b & c", "x", "y", pt, 4, levels, 1);
-  assert_int_equal(svg_end(f), 0);
-  rewind(f);
-  len = fread(buf, 1, sizeof buf - 1, f);
-  buf[len] = '\0';
-  fclose(f);
+  assert_true(f->len < sizeof buf);
+  memcpy(buf, f->data, f->len);
+  buf[f->len] = '\0';
   for (p = buf; (p = strstr(p, "<circle")) != NULL; p++) circles++;
   for (p = buf; (p = strstr(p, "stroke-width=\"1.5\"/>")) != NULL; p++) rings++;
   assert_int_equal(circles, 3); /* the point with x = 0 cannot sit on a log axis */
   assert_int_equal(rings, 2);
   assert_non_null(strstr(buf, "a &lt; b &amp; c"));
   assert_non_null(strstr(buf, "<polyline"));
+  assert_non_null(strstr(buf, "10 %"));
   assert_non_null(strstr(buf, "</svg>"));
+  fake_port_reset();
 }
 
 int main(void) {

@@ -1,0 +1,76 @@
+/* The figures of isph plot: the columns of a run's series.csv against time
+ * (or another column), with units from the column names, in SVG and PNG
+ * (src/plot.h), optionally with reference data overlaid as dots.
+ *
+ * Without a column list the standard figures are those the table has
+ * columns for: the front (front_x), the energy (every column whose name holds
+ * "energy", and kinetic + potential), the CG solver (iterations; relative
+ * residual on a log axis), the time step (dt and any dt_* column), the
+ * pressure probes (p_probeN) and the water-level gauges (level_gaugeN). With
+ * a list (isph plot --y a,b) one figure of those columns. The caller owns the
+ * table and the buffers; nothing here allocates. */
+#ifndef ISPH_SERIESPLOT_H
+#define ISPH_SERIESPLOT_H
+
+#include "csvread.h"
+#include "writer.h"
+
+#define ISPH_SERIES_MAX_Y 16    /* columns in one panel */
+#define ISPH_SERIES_MAX_FIGS 8  /* figures of one call */
+#define ISPH_SERIES_MAX_REFS 8  /* reference curves */
+#define ISPH_SERIES_SUM (-2)    /* a column entry meaning kinetic_energy + potential_energy */
+
+typedef struct isph_series_panel {
+  char title[80];
+  char ylabel[80];
+  int cols[ISPH_SERIES_MAX_Y]; /* column indices (or ISPH_SERIES_SUM) */
+  int ncols;
+  int logy; /* 1 log, 0 linear, -1 log when the values are positive and span 3 decades or more */
+} isph_series_panel;
+
+typedef struct isph_series_figure {
+  char name[64]; /* file stem: "plot_front" */
+  int npanels;   /* 1 or 2, stacked */
+  isph_series_panel panel[2];
+  int refs;      /* the reference curves go on the first panel */
+} isph_series_figure;
+
+typedef struct isph_series_table {
+  const isph_csv_header *h;
+  const double *data; /* column c's rows at data + c * rows (every column of h) */
+  long rows;
+  double *scratch;    /* rows doubles for a derived column (kinetic + potential), or NULL */
+} isph_series_table;
+
+typedef struct isph_series_ref {
+  const char *label; /* legend entry */
+  const double *x, *y;
+  long n;
+} isph_series_ref;
+
+typedef struct isph_series_plot {
+  const isph_series_table *table;
+  int xcol;                  /* the column on the x axis (t) */
+  const isph_series_ref *refs;
+  int nrefs;
+  const char *caption;       /* put before each title ("dam_break: "), or NULL */
+} isph_series_plot;
+
+/* The unit of a series.csv column from its name ("s", "m", "J/m", "Pa",
+ * "-"), "" when unknown. */
+const char *isph_series_unit(const char *column);
+/* The figures for the table: the standard ones, or (ylist non-NULL, "a,b")
+ * one figure of those columns; refs (nrefs > 0) go on the list's figure, or
+ * on the front figure. ISPH_E_INPUT naming a column the table lacks, or when
+ * the table has none of the standard columns. */
+isph_status isph_series_figures(const isph_csv_header *h, const char *ylist, int nrefs, isph_series_figure *figs,
+                                int *nfigs, isph_error *err);
+/* The picture size of a figure [px]. */
+void isph_series_size(const isph_series_figure *f, int *width, int *height);
+/* Bytes of the buffer isph_series_png needs (pixels and PNG work memory). */
+size_t isph_series_png_bytes(const isph_series_figure *f);
+void isph_series_svg(isph_writer *w, const isph_series_figure *f, const isph_series_plot *pl);
+isph_status isph_series_png(isph_writer *w, const isph_series_figure *f, const isph_series_plot *pl, void *buf,
+                            size_t bytes, isph_error *err);
+
+#endif

@@ -1,0 +1,326 @@
+/* Plots (src/plot.c, src/seriesplot.c) and the CSV reader they use
+ * (src/csvread.c): tables with comments, CRLF and bad fields; the standard
+ * figures of a series.csv and their units; SVG that parses as XML (Python's
+ * ElementTree) with one polyline per series, the legend, the axis labels and
+ * the reference dots; a PNG plot that decodes (Python's zlib) with the
+ * series' colour on its line; long series thinned to a small file; the
+ * logarithm the log axes use. */
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <setjmp.h>
+#include <cmocka.h>
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "csvread.h"
+#include "fake_port.h"
+#include "isph/pictures.h"
+#include "plot.h"
+#include "refdecode.h"
+#include "seriesplot.h"
+
+static void put(const char *name, const char *text) { fake_port_put_file(name, text, strlen(text)); }
+
+/* The file as a NUL-terminated copy (free it). */
+static char *text_of(const char *name) {
+  const fake_file *f = fake_port_file(name);
+  char *t;
+  assert_non_null(f);
+  t = malloc(f->len + 1);
+  assert_non_null(t);
+  memcpy(t, f->data, f->len);
+  t[f->len] = '\0';
+  return t;
+}
+
+static int count(const char *text, const char *part) {
+  int n = 0;
+  const char *p;
+  for (p = text; (p = strstr(p, part)) != NULL; p++) n++;
+  return n;
+}
+
+static void test_log10(void **state) {
+  double v, worst = 0;
+  (void)state;
+  for (v = 1.234e-300; v < 1e300; v *= 7.77) {
+    double d = fabs(isph_plot_log10(v) - log10(v));
+    if (d > worst) worst = d;
+  }
+  printf("  |isph_plot_log10 - log10| over 1e-300 .. 1e300: at most %.2g\n", worst);
+  assert_true(worst < 1e-11);
+  assert_true(isph_plot_log10(1000) > 3 - 1e-12 && isph_plot_log10(1000) < 3 + 1e-12);
+}
+
+static void test_csv(void **state) {
+  isph_csv_header h;
+  isph_error err;
+  double out[3 * 4];
+  int cols[3];
+  long got;
+  (void)state;
+  fake_port_reset();
+  put("ref.csv", "# a comment\n# another, with commas\nT, Z ,extra\r\n0.5,1.25,x\r\n\n1,2\n1.5,oops,3\n2,4,5\n");
+  assert_int_equal(isph_csv_scan("ref.csv", &h, &err), ISPH_OK);
+  assert_int_equal(h.ncols, 3);
+  assert_string_equal(h.names[1], "Z");
+  assert_int_equal(h.rows, 4);
+  assert_int_equal(h.first_line, 3);
+  assert_int_equal(isph_csv_column(&h, "extra"), 2);
+  assert_int_equal(isph_csv_column(&h, "Y"), -1);
+  cols[0] = 0, cols[1] = 1, cols[2] = 2;
+  assert_int_equal(isph_csv_read("ref.csv", cols, 3, out, 4, &got, &err), ISPH_OK);
+  assert_int_equal(got, 4);
+  assert_true(out[0] == 0.5 && out[3] == 2 && out[4] == 1.25 && out[7] == 4);
+  assert_true(isnan(out[6]));               /* "oops" */
+  assert_true(isnan(out[8]) && isnan(out[9])); /* "x", and a missing field */
+  assert_true(out[10] == 3 && out[11] == 5);
+  put("bad.csv", "# only comments\n");
+  assert_int_equal(isph_csv_scan("bad.csv", &h, &err), ISPH_E_INPUT);
+  printf("  %s:%d: %s\n", err.file, err.line, err.message);
+  assert_int_equal(isph_csv_scan("none.csv", &h, &err), ISPH_E_IO);
+  fake_port_reset();
+}
+
+#define ROWS 200
+static const char *columns = "t,dt,step,cg_iters,cg_residual,max_div,mean_div,kinetic_energy,potential_energy,mass,"
+                             "max_speed,n_surface,wall_clamps,front_x,p_probe1,level_gauge1,level_gauge2";
+static isph_csv_header head;
+static double data[17 * ROWS], scratch[ROWS];
+static isph_series_table table;
+
+static void series(void) {
+  char text[512];
+  char *f[32];
+  int k, n;
+  long i;
+  memset(&head, 0, sizeof head);
+  snprintf(text, sizeof text, "%s", columns);
+  n = isph_csv_split(text, f, 32);
+  head.ncols = n;
+  for (k = 0; k < n; k++) snprintf(head.names[k], ISPH_CSV_NAME_MAX, "%s", f[k]);
+  head.rows = ROWS;
+  for (i = 0; i < ROWS; i++) {
+    double t = 0.25 * (i + 1) / ROWS;
+    for (k = 0; k < n; k++) data[k * ROWS + i] = 1 + k + t;
+    data[0 * ROWS + i] = t;
+    data[4 * ROWS + i] = 1e-9 * (1 + 8 * (double)(i % 7) / 7); /* residual 1e-9 .. 9e-9 */
+    data[13 * ROWS + i] = 0.146 + 2 * t * t;                  /* front */
+  }
+  table.h = &head;
+  table.data = data;
+  table.rows = ROWS;
+  table.scratch = scratch;
+}
+
+static void test_figures(void **state) {
+  isph_series_figure figs[ISPH_SERIES_MAX_FIGS];
+  isph_error err;
+  int n, k;
+  static const char *names[] = {"plot_front", "plot_energy", "plot_cg", "plot_dt", "plot_probes", "plot_gauges"};
+  (void)state;
+  series();
+  assert_int_equal(isph_series_figures(&head, NULL, 1, figs, &n, &err), ISPH_OK);
+  assert_int_equal(n, 6);
+  for (k = 0; k < n; k++) assert_string_equal(figs[k].name, names[k]);
+  assert_true(figs[0].refs && !figs[1].refs);
+  assert_int_equal(figs[1].panel[0].ncols, 3); /* kinetic, potential, and their sum */
+  assert_int_equal(figs[1].panel[0].cols[2], ISPH_SERIES_SUM);
+  assert_int_equal(figs[2].npanels, 2);
+  assert_int_equal(figs[2].panel[1].logy, 1);
+  assert_int_equal(figs[5].panel[0].ncols, 2);
+  assert_string_equal(figs[0].panel[0].ylabel, "front x [m]");
+  assert_string_equal(isph_series_unit("kinetic_energy"), "J/m");
+  assert_string_equal(isph_series_unit("energy_viscous"), "J/m"); /* ledger columns */
+  assert_string_equal(isph_series_unit("p_probe3"), "Pa");
+  assert_string_equal(isph_series_unit("level_gauge2"), "m");
+  assert_string_equal(isph_series_unit("dt"), "s");
+  assert_string_equal(isph_series_unit("what"), "");
+  assert_int_equal(isph_series_figures(&head, "front_x,level_gauge1", 0, figs, &n, &err), ISPH_OK);
+  assert_int_equal(n, 1);
+  assert_string_equal(figs[0].name, "plot_front_x_level_gauge1");
+  assert_string_equal(figs[0].panel[0].ylabel, "value [m]");
+  assert_int_equal(isph_series_figures(&head, "front_x,nope", 0, figs, &n, &err), ISPH_E_INPUT);
+  printf("  %s\n", err.message);
+  assert_non_null(strstr(err.message, "'nope'"));
+}
+
+static double ref_t[5] = {0.05, 0.1, 0.15, 0.2, 0.3}, ref_x[5] = {0.15, 0.17, 0.2, 0.23, 0.33};
+
+static void plot_files(const isph_series_figure *f, char **svg, const fake_file **png) {
+  isph_series_ref ref = {"Martin & Moyce (1952)", ref_t, ref_x, 5};
+  isph_series_plot pl;
+  isph_writer w;
+  isph_error err;
+  size_t bytes = isph_series_png_bytes(f);
+  void *buf = malloc(bytes);
+  assert_non_null(buf);
+  pl.table = &table;
+  pl.xcol = 0;
+  pl.refs = &ref;
+  pl.nrefs = 1;
+  pl.caption = "test: ";
+  fake_port_reset();
+  assert_int_equal(isph_writer_open(&w, "p.svg", &err), ISPH_OK);
+  isph_series_svg(&w, f, &pl);
+  assert_int_equal(isph_writer_close(&w, &err), ISPH_OK);
+  assert_int_equal(isph_writer_open(&w, "p.png", &err), ISPH_OK);
+  assert_int_equal(isph_series_png(&w, f, &pl, buf, bytes, &err), ISPH_OK);
+  assert_int_equal(isph_writer_close(&w, &err), ISPH_OK);
+  free(buf);
+  *svg = text_of("p.svg");
+  *png = fake_port_file("p.png");
+}
+
+static void test_svg_and_png(void **state) {
+  isph_series_figure figs[ISPH_SERIES_MAX_FIGS];
+  isph_error err;
+  const fake_file *png;
+  char *svg, msg[512];
+  int n;
+  (void)state;
+  series();
+  assert_int_equal(isph_series_figures(&head, NULL, 1, figs, &n, &err), ISPH_OK);
+  plot_files(&figs[0], &svg, &png); /* the front with the reference */
+  assert_int_equal(count(svg, "<polyline"), 1);
+  assert_int_equal(count(svg, "<circle"), 5 + 1); /* the reference's points and its legend dot */
+  assert_non_null(strstr(svg, ">t [s]</text>"));
+  assert_non_null(strstr(svg, ">front x [m]</text>"));
+  assert_non_null(strstr(svg, ">front_x</text>"));
+  assert_non_null(strstr(svg, ">Martin &amp; Moyce (1952)</text>"));
+  assert_non_null(strstr(svg, ">test: front position</text>"));
+  if (ref_have_python()) {
+    unsigned char *px;
+    size_t len, k;
+    int w, h, frames, line = 0, dots = 0;
+    assert_int_equal(ref_svg_count(svg, strlen(svg), "polyline", msg, sizeof msg), 1);
+    assert_int_equal(ref_svg_count(svg, strlen(svg), "circle", msg, sizeof msg), 6);
+    assert_int_equal(ref_png(png->data, png->len, &px, &len, &w, &h, &frames, NULL, 0, msg, sizeof msg), 0);
+    assert_true(w == 720 && h == 400 && frames == 1);
+    for (k = 0; k < len; k += 3) {
+      unsigned long c = ((unsigned long)px[k] << 16) | ((unsigned long)px[k + 1] << 8) | px[k + 2];
+      line += c == isph_plot_colour(0);
+      dots += c == 0;
+    }
+    printf("  front plot: %lu-byte SVG, %lu-byte PNG, %d pixels of the line's colour\n", (unsigned long)strlen(svg),
+           (unsigned long)png->len, line);
+    assert_true(line > 600); /* two pixels wide across most of the 644-pixel plot */
+    assert_true(dots > 5 * 20);
+    free(px);
+  } else {
+    printf("  python3 with zlib is not installed: not decoded (.ci/run installs it)\n");
+  }
+  free(svg);
+  plot_files(&figs[2], &svg, &png); /* CG: two panels, the residual on decades */
+  assert_int_equal(count(svg, "<g>"), 2);
+  assert_non_null(strstr(svg, ">1e-9</text>"));
+  assert_non_null(strstr(svg, ">1e-8</text>"));
+  free(svg);
+  plot_files(&figs[1], &svg, &png); /* energy: the sum dashed */
+  assert_int_equal(count(svg, "<polyline"), 3);
+  assert_non_null(strstr(svg, ">kinetic + potential</text>"));
+  assert_non_null(strstr(svg, "stroke-dasharray"));
+  free(svg);
+  fake_port_reset();
+}
+
+/* 200000 points on a 644-pixel axis: at most four a column are written. */
+static void test_thinning(void **state) {
+  static double x[200000], y[200000];
+  isph_plot_series s;
+  isph_plot_panel p;
+  isph_plot_surface surf;
+  isph_writer w;
+  isph_error err;
+  char *svg;
+  int i;
+  (void)state;
+  for (i = 0; i < 200000; i++) {
+    x[i] = i;
+    y[i] = (i % 101) * 0.01 + (i / 1000) * 0.1;
+  }
+  memset(&s, 0, sizeof s);
+  s.x = x;
+  s.y = y;
+  s.n = 200000;
+  s.colour = isph_plot_colour(1);
+  memset(&p, 0, sizeof p);
+  p.w = 720;
+  p.h = 400;
+  p.series = &s;
+  p.nseries = 1;
+  fake_port_reset();
+  assert_int_equal(isph_writer_open(&w, "big.svg", &err), ISPH_OK);
+  isph_plot_svg_begin(&surf, &w, 720, 400);
+  isph_plot_panel_draw(&surf, &p);
+  isph_plot_svg_end(&surf);
+  assert_int_equal(isph_writer_close(&w, &err), ISPH_OK);
+  svg = text_of("big.svg");
+  printf("  200000 points: %lu-byte SVG, %d points drawn\n", (unsigned long)strlen(svg), count(svg, ",") );
+  assert_true(count(svg, ",") < 4 * 650 + 50);
+  assert_true(strlen(svg) < 60000);
+  free(svg);
+  fake_port_reset();
+}
+
+/* The public entry (isph/pictures.h): a folder's series.csv and a reference
+ * file through the port, the memory it asks for, the files it writes. */
+static void test_request(void **state) {
+  static const char *want[] = {"d/plot_front.svg", "d/plot_front.png", "d/plot_energy.svg", "d/plot_cg.png",
+                               "d/plot_gauges.svg"};
+  char text[8192];
+  isph_plot_request r;
+  isph_error err;
+  size_t bytes, k;
+  void *buf;
+  int n, at, i;
+  (void)state;
+  fake_port_reset();
+  at = snprintf(text, sizeof text, "%s\n", columns);
+  for (i = 1; i <= 20 && at < (int)sizeof text - 200; i++)
+    at += snprintf(text + at, sizeof text - at, "%g,1e-4,%d,40,1e-9,0,0,%g,%g,1,1,0,0,%g,100,0.2,0.1\n", 0.01 * i, i,
+                   0.1 * i, 60 - 0.1 * i, 0.146 + 0.01 * i);
+  put("d/series.csv", text);
+  put("mm.csv", "# Martin & Moyce\nT,Z\n1,1.5\n2,2.3\n");
+  memset(&r, 0, sizeof r);
+  r.dir = "d";
+  r.refs[0] = "mm.csv:Z:0.08626:0.146:Martin & Moyce (1952), a = 2.25 in";
+  r.nrefs = 1;
+  r.svg = r.png = 1;
+  r.quiet = 1;
+  assert_int_equal(isph_plots_bytes(&r, &bytes, &err), ISPH_OK);
+  buf = malloc(bytes);
+  assert_non_null(buf);
+  assert_int_equal(isph_plots_write(&r, buf, bytes - 1, &n, &err), ISPH_E_CAPACITY);
+  assert_int_equal(isph_plots_write(&r, buf, bytes, &n, &err), ISPH_OK);
+  printf("  d/: %d files from %lu bytes of memory\n", n, (unsigned long)bytes);
+  assert_int_equal(n, 12); /* front, energy, cg, dt, probes, gauges: svg and png each */
+  for (k = 0; k < sizeof want / sizeof want[0]; k++) assert_non_null(fake_port_file(want[k]));
+  assert_true(fake_port_file_has(fake_port_file("d/plot_front.svg"), "Martin &amp; Moyce (1952), a = 2.25 in"));
+  assert_true(fake_port_file_has(fake_port_file("d/plot_front.svg"), ">d: front position<"));
+  r.refs[0] = "mm.csv:Z:x0.1";
+  assert_int_equal(isph_plots_bytes(&r, &bytes, &err), ISPH_E_ARG);
+  printf("  %s\n", err.message);
+  r.refs[0] = "mm.csv:Y";
+  assert_int_equal(isph_plots_bytes(&r, &bytes, &err), ISPH_E_INPUT);
+  printf("  %s\n", err.message);
+  r.nrefs = 0;
+  r.xcol = "time";
+  assert_int_equal(isph_plots_bytes(&r, &bytes, &err), ISPH_E_INPUT);
+  r.xcol = NULL;
+  r.dir = "none";
+  assert_int_equal(isph_plots_bytes(&r, &bytes, &err), ISPH_E_IO);
+  free(buf);
+  fake_port_reset();
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {cmocka_unit_test(test_log10), cmocka_unit_test(test_csv),
+                                     cmocka_unit_test(test_figures), cmocka_unit_test(test_svg_and_png),
+                                     cmocka_unit_test(test_thinning), cmocka_unit_test(test_request)};
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
