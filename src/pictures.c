@@ -119,10 +119,23 @@ static isph_status make_plan(const isph_plot_request *r, plan *pl, isph_error *e
                             f->column, h->names[0]);
     pl->ref_bytes[k] = round8(sizeof(double) * 2u * (size_t)f->rows);
   }
+  if (r->yscale != 0 && !r->ycols)
+    return isph_error_set(err, ISPH_E_ARG, "plot: a y scale needs the columns it scales (--y)");
+  if (!(r->xscale == r->xscale && r->yscale == r->yscale))
+    return isph_error_set(err, ISPH_E_ARG, "plot: a scale is not a number");
   st = isph_series_figures(&pl->h, r->ycols, r->nrefs, pl->figs, &pl->nfigs, err);
   if (st) return st;
-  /* the table, a scratch column, the references, the PNG buffer */
-  pl->table_bytes = round8(sizeof(double) * (size_t)(pl->h.rows > 0 ? pl->h.rows : 1) * (size_t)(pl->h.ncols + 1));
+  if (r->ycols) { /* the one figure of the named columns */
+    isph_series_panel *p = &pl->figs[0].panel[0];
+    p->yscale = r->yscale;
+    if (r->ylabel) fmt(p->ylabel, sizeof p->ylabel, "%s", r->ylabel);
+    else if (r->yscale != 0 && r->yscale != 1)
+      fmt(p->ylabel, sizeof p->ylabel, "%s x %g", p->ncols == 1 ? pl->h.names[p->cols[0]] : "value", r->yscale);
+    if (r->title) fmt(p->title, sizeof p->title, "%s", r->title);
+  }
+  /* the table, the scratch columns, the references, the PNG buffer */
+  pl->table_bytes = round8(sizeof(double) * (size_t)(pl->h.rows > 0 ? pl->h.rows : 1) *
+                           (size_t)(pl->h.ncols + ISPH_SERIES_SCRATCH));
   pl->total = 8 + pl->table_bytes;
   for (k = 0; k < r->nrefs; k++) pl->total += pl->ref_bytes[k];
   for (k = 0; k < pl->nfigs; k++)
@@ -166,7 +179,7 @@ static isph_status write_one(const isph_plot_request *r, const isph_series_figur
 
 isph_status isph_plots_write(const isph_plot_request *r, void *buf, size_t bytes, int *nfiles, isph_error *err) {
   plan pl;
-  char caption[80];
+  char caption[80], xname[ISPH_CSV_NAME_MAX + 32];
   isph_series_ref refs[ISPH_PLOT_MAX_REFS];
   isph_series_table t;
   isph_series_plot sp;
@@ -216,6 +229,12 @@ isph_status isph_plots_write(const isph_plot_request *r, void *buf, size_t bytes
   sp.refs = refs;
   sp.nrefs = r->nrefs;
   sp.caption = NULL;
+  sp.xscale = r->xscale;
+  sp.xlabel = r->xlabel;
+  if (!r->xlabel && r->xscale != 0 && r->xscale != 1) {
+    fmt(xname, sizeof xname, "%s x %g", pl.h.names[pl.xcol], r->xscale);
+    sp.xlabel = xname;
+  }
   {
     /* the folder's name before each title ("dam_break: front position") */
     const char *end = r->dir + strlen(r->dir), *base;

@@ -17,10 +17,10 @@ const char *isph_series_unit(const char *c) {
   if (!strcmp(c, "front_x") || starts(c, "level_") || starts(c, "x_") || starts(c, "y_")) return "m";
   if (strstr(c, "energy") || starts(c, "work_") || starts(c, "e_")) return "J/m";
   if (starts(c, "p_")) return "Pa";
-  if (!strcmp(c, "mass")) return "kg/m";
+  if (!strcmp(c, "mass") || !strcmp(c, "mass_out")) return "kg/m";
   if (!strcmp(c, "max_speed")) return "m/s";
   if (!strcmp(c, "step") || starts(c, "cg_") || !strcmp(c, "max_div") || !strcmp(c, "mean_div") ||
-      starts(c, "n_") || !strcmp(c, "wall_clamps"))
+      starts(c, "n_") || !strcmp(c, "wall_clamps") || !strcmp(c, "shift_capped"))
     return "-";
   return "";
 }
@@ -77,6 +77,23 @@ static int add_matching(isph_series_panel *p, const isph_csv_header *h, const ch
   return n;
 }
 
+/* The e_* columns (include/isph/ledger.h: the step's change of KE + PE,
+ * sub-step by sub-step) summed from the start, and the change of KE + PE
+ * they add up to (draw leaves out the entries that are 0 in every row). */
+static void ledger(const isph_csv_header *h, isph_series_figure *figs, int *n) {
+  isph_series_figure *f;
+  if (isph_csv_column(h, "kinetic_energy") < 0 || isph_csv_column(h, "potential_energy") < 0) return;
+  f = add_figure(figs, n, "plot_ledger");
+  copy(f->panel[0].title, sizeof f->panel[0].title, "energy ledger: each sub-step's work, summed from the start");
+  label(f->panel[0].ylabel, sizeof f->panel[0].ylabel, "energy", "J/m");
+  if (add_matching(&f->panel[0], h, "e_", 0) == 0) {
+    (*n)--;
+    return;
+  }
+  add_col(&f->panel[0], ISPH_SERIES_CHANGE);
+  f->panel[0].running = 1;
+}
+
 static void standard(const isph_csv_header *h, int nrefs, isph_series_figure *figs, int *n) {
   isph_series_figure *f;
   int c;
@@ -93,6 +110,7 @@ static void standard(const isph_csv_header *h, int nrefs, isph_series_figure *fi
   if (add_matching(&f->panel[0], h, "energy", 1) == 0) (*n)--;
   else if (isph_csv_column(h, "kinetic_energy") >= 0 && isph_csv_column(h, "potential_energy") >= 0)
     add_col(&f->panel[0], ISPH_SERIES_SUM);
+  ledger(h, figs, n);
   if ((c = isph_csv_column(h, "cg_iters")) >= 0) {
     int r = isph_csv_column(h, "cg_residual");
     f = add_figure(figs, n, "plot_cg");
@@ -188,15 +206,62 @@ size_t isph_series_png_bytes(const isph_series_figure *f) {
 
 /* ---- drawing ------------------------------------------------------------------ */
 
-static const double *column(const isph_series_table *t, int c) {
-  if (c == ISPH_SERIES_SUM && t->scratch) {
-    const double *ke = t->data + (size_t)isph_csv_column(t->h, "kinetic_energy") * (size_t)t->rows;
-    const double *pe = t->data + (size_t)isph_csv_column(t->h, "potential_energy") * (size_t)t->rows;
-    long i;
-    for (i = 0; i < t->rows; i++) t->scratch[i] = ke[i] + pe[i];
-    return t->scratch;
+static int derived(int c) { return c == ISPH_SERIES_SUM || c == ISPH_SERIES_CHANGE; }
+
+/* kinetic + potential of each row into out, less e0 (ISPH_SERIES_CHANGE:
+ * the first row's E less that row's e_* entries, the state before the
+ * first step); 0 when the table lacks the columns. */
+static int mechanical(const isph_series_table *t, int change, double *out) {
+  int kc = isph_csv_column(t->h, "kinetic_energy"), pc = isph_csv_column(t->h, "potential_energy"), k;
+  const double *ke, *pe;
+  double e0 = 0;
+  long i;
+  if (kc < 0 || pc < 0) return 0;
+  ke = t->data + (size_t)kc * (size_t)t->rows;
+  pe = t->data + (size_t)pc * (size_t)t->rows;
+  if (change && t->rows > 0) {
+    e0 = ke[0] + pe[0];
+    for (k = 0; k < t->h->ncols; k++)
+      if (starts(t->h->names[k], "e_")) e0 -= t->data[(size_t)k * (size_t)t->rows];
   }
-  return c >= 0 ? t->data + (size_t)c * (size_t)t->rows : NULL;
+  for (i = 0; i < t->rows; i++) out[i] = ke[i] + pe[i] - e0;
+  return 1;
+}
+
+/* Column c of the table, or a derived one, as a panel draws it: times scale
+ * (0: 1), as its running sum when running (table columns only). The
+ * table's own column when it is drawn as it is, else the scratch slot
+ * (< ISPH_SERIES_SCRATCH) filled; NULL when there is no such column or no
+ * scratch for it. */
+static const double *column(const isph_series_table *t, int c, int running, double scale, int slot) {
+  double *out, sum = 0;
+  long i;
+  if (c >= t->h->ncols || (c < 0 && !derived(c))) return NULL;
+  if (c >= 0 && !running && (scale == 0 || scale == 1)) return t->data + (size_t)c * (size_t)t->rows;
+  if (!t->scratch) return NULL;
+  out = t->scratch + (size_t)slot * (size_t)t->rows;
+  if (derived(c)) {
+    if (!mechanical(t, c == ISPH_SERIES_CHANGE, out)) return NULL;
+  } else {
+    memcpy(out, t->data + (size_t)c * (size_t)t->rows, sizeof(double) * (size_t)t->rows);
+    for (i = 0; running && i < t->rows; i++) out[i] = sum += out[i];
+  }
+  for (i = 0; scale != 0 && scale != 1 && i < t->rows; i++) out[i] *= scale;
+  return out;
+}
+
+/* A table column that is 0 in every row (a ledger entry of a model the
+ * scene does not use). */
+static int all_zero(const isph_series_table *t, int c) {
+  const double *y = t->data + (size_t)c * (size_t)t->rows;
+  long i;
+  for (i = 0; i < t->rows; i++)
+    if (y[i] != 0) return 0;
+  return 1;
+}
+
+const double *isph_series_values(const isph_series_table *t, const isph_series_panel *p, int k) {
+  return k >= 0 && k < p->ncols ? column(t, p->cols[k], p->running, p->yscale, k) : NULL;
 }
 
 /* Log when asked, or (auto) when the values are positive and span 1000 or more. */
@@ -206,7 +271,7 @@ static int log_axis(const isph_series_panel *p, const isph_series_table *t) {
   long i;
   if (p->logy >= 0) return p->logy;
   for (k = 0; k < p->ncols; k++) {
-    const double *y = column(t, p->cols[k]);
+    const double *y = isph_series_values(t, p, k);
     for (i = 0; y && i < t->rows; i++) {
       if (!(y[i] == y[i])) continue;
       if (!(y[i] > 0)) return 0;
@@ -220,10 +285,11 @@ static int log_axis(const isph_series_panel *p, const isph_series_table *t) {
 
 static void draw(isph_plot_surface *s, const isph_series_figure *f, const isph_series_plot *pl) {
   const isph_series_table *t = pl->table;
-  const double *x = column(t, pl->xcol);
+  const double *x = column(t, pl->xcol, 0, pl->xscale, ISPH_SERIES_MAX_Y);
   char xlabel[80], title[2][128];
   int k, q;
-  label(xlabel, sizeof xlabel, t->h->names[pl->xcol], isph_series_unit(t->h->names[pl->xcol]));
+  if (pl->xlabel) copy(xlabel, sizeof xlabel, pl->xlabel);
+  else label(xlabel, sizeof xlabel, t->h->names[pl->xcol], isph_series_unit(t->h->names[pl->xcol]));
   for (q = 0; q < f->npanels; q++) {
     const isph_series_panel *sp = &f->panel[q];
     isph_plot_series ser[ISPH_SERIES_MAX_Y + ISPH_SERIES_MAX_REFS];
@@ -234,14 +300,18 @@ static void draw(isph_plot_surface *s, const isph_series_figure *f, const isph_s
     if (pl->caption) copy(title[q], sizeof title[q], pl->caption);
     copy(title[q] + strlen(title[q]), sizeof title[q] - strlen(title[q]), sp->title);
     for (k = 0; k < sp->ncols; k++) {
+      int c = sp->cols[k];
+      if (sp->running && c >= 0 && all_zero(t, c)) continue; /* a ledger entry of a model not in the scene */
       memset(&ser[n], 0, sizeof ser[n]);
-      ser[n].name = sp->cols[k] == ISPH_SERIES_SUM ? "kinetic + potential" : t->h->names[sp->cols[k]];
+      ser[n].name = c == ISPH_SERIES_SUM      ? "kinetic + potential"
+                    : c == ISPH_SERIES_CHANGE ? "change of kinetic + potential"
+                                              : t->h->names[c];
       ser[n].x = x;
-      ser[n].y = column(t, sp->cols[k]);
+      ser[n].y = isph_series_values(t, sp, k);
       ser[n].n = (int)t->rows;
-      ser[n].colour = sp->cols[k] == ISPH_SERIES_SUM ? 0x000000UL : isph_plot_colour(n);
-      ser[n].style = sp->cols[k] == ISPH_SERIES_SUM ? ISPH_PLOT_DASHED : ISPH_PLOT_LINE;
-      if (ser[n].y) n++;
+      ser[n].colour = derived(c) ? 0x000000UL : isph_plot_colour(n);
+      ser[n].style = derived(c) ? ISPH_PLOT_DASHED : ISPH_PLOT_LINE;
+      if (ser[n].y && x) n++;
     }
     for (k = 0; q == 0 && f->refs && k < pl->nrefs; k++) {
       memset(&ser[n], 0, sizeof ser[n]);

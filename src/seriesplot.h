@@ -4,11 +4,14 @@
  *
  * Without a column list the standard figures are those the table has
  * columns for: the front (front_x), the energy (every column whose name holds
- * "energy", and kinetic + potential), the CG solver (iterations; relative
- * residual on a log axis), the time step (dt and any dt_* column), the
- * pressure probes (p_probeN) and the water-level gauges (level_gaugeN). With
- * a list (isph plot --y a,b) one figure of those columns. The caller owns the
- * table and the buffers; nothing here allocates. */
+ * "energy", and kinetic + potential), the energy ledger (each e_* column
+ * summed from the start, the entries that stay 0 left out, against the
+ * change of kinetic + potential since the start: include/isph/ledger.h), the
+ * CG solver (iterations; relative residual on a log axis), the time step (dt
+ * and any dt_* column), the pressure probes (p_probeN) and the water-level
+ * gauges (level_gaugeN). With a list (isph plot --y a,b) one figure of those
+ * columns. The caller owns the table and the buffers; nothing here
+ * allocates. */
 #ifndef ISPH_SERIESPLOT_H
 #define ISPH_SERIESPLOT_H
 
@@ -18,7 +21,12 @@
 #define ISPH_SERIES_MAX_Y 16    /* columns in one panel */
 #define ISPH_SERIES_MAX_FIGS 8  /* figures of one call */
 #define ISPH_SERIES_MAX_REFS 8  /* reference curves */
+#define ISPH_SERIES_SCRATCH (ISPH_SERIES_MAX_Y + 1) /* derived columns of one panel, and the x column */
 #define ISPH_SERIES_SUM (-2)    /* a column entry meaning kinetic_energy + potential_energy */
+/* a column entry meaning the change of kinetic_energy + potential_energy
+ * since the start: E - E0, E0 the first row's E less that row's e_* entries
+ * (the state before the first step) */
+#define ISPH_SERIES_CHANGE (-3)
 
 typedef struct isph_series_panel {
   char title[80];
@@ -26,6 +34,8 @@ typedef struct isph_series_panel {
   int cols[ISPH_SERIES_MAX_Y]; /* column indices (or ISPH_SERIES_SUM) */
   int ncols;
   int logy; /* 1 log, 0 linear, -1 log when the values are positive and span 3 decades or more */
+  int running; /* 1: each column drawn as its running sum from the first row (the ledger's per-step entries) */
+  double yscale; /* the columns are drawn times this (0: 1) */
 } isph_series_panel;
 
 typedef struct isph_series_figure {
@@ -39,7 +49,8 @@ typedef struct isph_series_table {
   const isph_csv_header *h;
   const double *data; /* column c's rows at data + c * rows (every column of h) */
   long rows;
-  double *scratch;    /* rows doubles for a derived column (kinetic + potential), or NULL */
+  double *scratch;    /* ISPH_SERIES_SCRATCH x rows doubles for derived columns (kinetic + potential, running
+                       * sums), or NULL: none drawn */
 } isph_series_table;
 
 typedef struct isph_series_ref {
@@ -54,6 +65,8 @@ typedef struct isph_series_plot {
   const isph_series_ref *refs;
   int nrefs;
   const char *caption;       /* put before each title ("dam_break: "), or NULL */
+  const char *xlabel;        /* the x axis's label, or NULL: the column's name and unit */
+  double xscale;             /* the x column is drawn times this (0: 1) */
 } isph_series_plot;
 
 /* The unit of a series.csv column from its name ("s", "m", "J/m", "Pa",
@@ -65,6 +78,11 @@ const char *isph_series_unit(const char *column);
  * the table has none of the standard columns. */
 isph_status isph_series_figures(const isph_csv_header *h, const char *ylist, int nrefs, isph_series_figure *figs,
                                 int *nfigs, isph_error *err);
+/* The values panel p draws for its k-th column (rows of them): the table's
+ * column, or kinetic + potential, their change since the start, a running
+ * sum, scaled; in t's scratch slot k when derived. NULL when the table
+ * lacks the column or there is no scratch. */
+const double *isph_series_values(const isph_series_table *t, const isph_series_panel *p, int k);
 /* The picture size of a figure [px]. */
 void isph_series_size(const isph_series_figure *f, int *width, int *height);
 /* Bytes of the buffer isph_series_png needs (pixels and PNG work memory). */

@@ -23,6 +23,12 @@ typedef struct isph_plot_request {
    * plot, else on the front plot), the legend LABEL or "FILE: COLUMN" */
   const char *refs[ISPH_PLOT_MAX_REFS];
   int nrefs;
+  /* the table's x column drawn times xscale, the ycols times yscale (0: 1;
+   * yscale with ycols only), to compare in a reference's units (t sqrt(g/H),
+   * P / (rho g H)); the axes then read xlabel, ylabel (NULL: the column's
+   * name, "x SCALE"), and title names the ycols figure (NULL: its columns) */
+  double xscale, yscale;
+  const char *xlabel, *ylabel, *title;
   int svg, png;      /* the files to write: NAME.svg, NAME.png */
   int quiet;         /* no log line per file written */
 } isph_plot_request;

@@ -18,6 +18,20 @@ static int report(const isph_error *e) {
   return e->code == ISPH_E_IO || e->code == ISPH_E_CAPACITY ? 1 : 2;
 }
 
+/* "S[:LABEL]": the scale into *scale, the label (or NULL) into *label. */
+static int scale_arg(const char *opt, char *arg, double *scale, const char **label) {
+  char *end, *colon = strchr(arg, ':');
+  if (colon) *colon = '\0';
+  *scale = strtod(arg, &end);
+  if (end == arg || *end || !(*scale != 0 && *scale == *scale)) {
+    fprintf(stderr, "isph plot: %s takes S[:LABEL] with S a non-zero number, got '%s'\nTry 'isph --help'.\n", opt,
+            arg);
+    return 2;
+  }
+  *label = colon ? colon + 1 : NULL;
+  return 0;
+}
+
 static int parse(int argc, char **argv, isph_plot_request *r) {
   int i;
   memset(r, 0, sizeof *r);
@@ -27,7 +41,12 @@ static int parse(int argc, char **argv, isph_plot_request *r) {
     if (strcmp(o, "--y") == 0 && next) r->ycols = argv[++i];
     else if (strcmp(o, "--x") == 0 && next) r->xcol = argv[++i];
     else if ((strcmp(o, "-o") == 0 || strcmp(o, "--output") == 0) && next) r->out = argv[++i];
-    else if (strcmp(o, "--ref") == 0 && next) {
+    else if (strcmp(o, "--title") == 0 && next) r->title = argv[++i];
+    else if (strcmp(o, "--xscale") == 0 && next) {
+      if (scale_arg(o, argv[++i], &r->xscale, &r->xlabel)) return 2;
+    } else if (strcmp(o, "--yscale") == 0 && next) {
+      if (scale_arg(o, argv[++i], &r->yscale, &r->ylabel)) return 2;
+    } else if (strcmp(o, "--ref") == 0 && next) {
       if (r->nrefs == ISPH_PLOT_MAX_REFS) return usage("too many --ref options", NULL);
       r->refs[r->nrefs++] = argv[++i];
     } else if (strcmp(o, "--format") == 0 && next) {

@@ -1,10 +1,12 @@
 /* Plots (src/plot.c, src/seriesplot.c) and the CSV reader they use
  * (src/csvread.c): tables with comments, CRLF and bad fields; the standard
- * figures of a series.csv and their units; SVG that parses as XML (Python's
+ * figures of a series.csv and their units; the energy ledger's running sums
+ * against the change of KE + PE; SVG that parses as XML (Python's
  * ElementTree) with one polyline per series, the legend, the axis labels and
  * the reference dots; a PNG plot that decodes (Python's zlib) with the
  * series' colour on its line; long series thinned to a small file; the
- * logarithm the log axes use. */
+ * logarithm the log axes use; the public request, with a column scaled to
+ * a reference's units. */
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
@@ -90,7 +92,7 @@ static void test_csv(void **state) {
 static const char *columns = "t,dt,step,cg_iters,cg_residual,max_div,mean_div,kinetic_energy,potential_energy,mass,"
                              "max_speed,n_surface,wall_clamps,front_x,p_probe1,level_gauge1,level_gauge2";
 static isph_csv_header head;
-static double data[17 * ROWS], scratch[ROWS];
+static double data[17 * ROWS], scratch[ISPH_SERIES_SCRATCH * ROWS];
 static isph_series_table table;
 
 static void series(void) {
@@ -159,6 +161,7 @@ static void plot_files(const isph_series_figure *f, char **svg, const fake_file 
   size_t bytes = isph_series_png_bytes(f);
   void *buf = malloc(bytes);
   assert_non_null(buf);
+  memset(&pl, 0, sizeof pl);
   pl.table = &table;
   pl.xcol = 0;
   pl.refs = &ref;
@@ -224,6 +227,77 @@ static void test_svg_and_png(void **state) {
   assert_int_equal(count(svg, "<polyline"), 3);
   assert_non_null(strstr(svg, ">kinetic + potential</text>"));
   assert_non_null(strstr(svg, "stroke-dasharray"));
+  free(svg);
+  fake_port_reset();
+}
+
+/* The ledger figure: each e_* column summed from the start (those 0 in
+ * every row not drawn), against the change of KE + PE, which starts from
+ * the state before the first row's step (the first row's E less its
+ * entries): here E0 = 10 J/m and the entries add up to the change, so the
+ * dashed curve is the sum of the drawn ones. */
+static void test_ledger(void **state) {
+  static double d[6 * ROWS], scr[ISPH_SERIES_SCRATCH * ROWS];
+  static const char *names[6] = {"t", "kinetic_energy", "potential_energy", "e_viscous", "e_sps", "e_projection"};
+  isph_csv_header h;
+  isph_series_table t;
+  isph_series_figure figs[ISPH_SERIES_MAX_FIGS];
+  isph_series_plot pl;
+  isph_writer w;
+  isph_error err;
+  const double *vis, *proj, *change;
+  double e = 10;
+  char *svg;
+  int n, k;
+  long i;
+  (void)state;
+  memset(&h, 0, sizeof h);
+  h.ncols = 6;
+  h.rows = ROWS;
+  for (k = 0; k < 6; k++) snprintf(h.names[k], ISPH_CSV_NAME_MAX, "%s", names[k]);
+  for (i = 0; i < ROWS; i++) {
+    d[i] = 0.001 * (i + 1);
+    d[3 * ROWS + i] = -0.01;                       /* e_viscous */
+    d[4 * ROWS + i] = 0;                           /* e_sps: no SPS in the scene */
+    d[5 * ROWS + i] = i % 2 ? 0.004 : -0.02;       /* e_projection */
+    e += d[3 * ROWS + i] + d[5 * ROWS + i];
+    d[1 * ROWS + i] = 0.25 * e;                    /* KE */
+    d[2 * ROWS + i] = 0.75 * e;                    /* PE */
+  }
+  t.h = &h;
+  t.data = d;
+  t.rows = ROWS;
+  t.scratch = scr;
+  assert_int_equal(isph_series_figures(&h, NULL, 0, figs, &n, &err), ISPH_OK);
+  assert_int_equal(n, 2); /* energy, ledger */
+  assert_string_equal(figs[1].name, "plot_ledger");
+  assert_int_equal(figs[1].panel[0].ncols, 4);
+  assert_int_equal(figs[1].panel[0].cols[3], ISPH_SERIES_CHANGE);
+  assert_true(figs[1].panel[0].running);
+  vis = isph_series_values(&t, &figs[1].panel[0], 0);
+  proj = isph_series_values(&t, &figs[1].panel[0], 2);
+  change = isph_series_values(&t, &figs[1].panel[0], 3);
+  assert_non_null(vis);
+  assert_non_null(proj);
+  assert_non_null(change);
+  assert_true(fabs(vis[ROWS - 1] - -0.01 * ROWS) < 1e-12);
+  assert_true(fabs(proj[ROWS - 1] - (-0.02 + 0.004) * ROWS / 2) < 1e-12);
+  for (i = 0; i < ROWS; i++) /* round-off of the sums of 200 terms of 1e-2 */
+    if (!(fabs(change[i] - (vis[i] + proj[i])) < 1e-12)) fail_msg("row %ld: change %g, entries %g", i, change[i], vis[i] + proj[i]);
+  printf("  ledger: change of KE + PE %.4f J/m after %d rows = e_viscous %.4f + e_projection %.4f\n", change[ROWS - 1],
+         ROWS, vis[ROWS - 1], proj[ROWS - 1]);
+  memset(&pl, 0, sizeof pl);
+  pl.table = &t;
+  fake_port_reset();
+  assert_int_equal(isph_writer_open(&w, "l.svg", &err), ISPH_OK);
+  isph_series_svg(&w, &figs[1], &pl);
+  assert_int_equal(isph_writer_close(&w, &err), ISPH_OK);
+  svg = text_of("l.svg");
+  assert_int_equal(count(svg, "<polyline"), 3); /* e_sps is 0 in every row: left out */
+  assert_non_null(strstr(svg, ">e_projection</text>"));
+  assert_null(strstr(svg, ">e_sps</text>"));
+  assert_non_null(strstr(svg, ">change of kinetic + potential</text>"));
+  assert_non_null(strstr(svg, ">energy [J/m]</text>"));
   free(svg);
   fake_port_reset();
 }
@@ -298,10 +372,30 @@ static void test_request(void **state) {
   assert_int_equal(isph_plots_write(&r, buf, bytes - 1, &n, &err), ISPH_E_CAPACITY);
   assert_int_equal(isph_plots_write(&r, buf, bytes, &n, &err), ISPH_OK);
   printf("  d/: %d files from %lu bytes of memory\n", n, (unsigned long)bytes);
-  assert_int_equal(n, 12); /* front, energy, cg, dt, probes, gauges: svg and png each */
+  assert_int_equal(n, 12); /* front, energy, cg, dt, probes, gauges: svg and png each (no e_* columns: no ledger) */
   for (k = 0; k < sizeof want / sizeof want[0]; k++) assert_non_null(fake_port_file(want[k]));
   assert_true(fake_port_file_has(fake_port_file("d/plot_front.svg"), "Martin &amp; Moyce (1952), a = 2.25 in"));
   assert_true(fake_port_file_has(fake_port_file("d/plot_front.svg"), ">d: front position<"));
+  /* one column in a reference's units: x and y scaled, the axes and the title named */
+  r.ycols = "p_probe1";
+  r.xscale = 4.0435;
+  r.yscale = 1.0 / 5886;
+  r.xlabel = "t sqrt(g/H)";
+  r.ylabel = "P / (rho g H)";
+  r.title = "far-wall pressure";
+  r.svg = 1;
+  r.png = 0;
+  assert_int_equal(isph_plots_bytes(&r, &bytes, &err), ISPH_OK);
+  assert_int_equal(isph_plots_write(&r, buf, bytes, &n, &err), ISPH_OK);
+  assert_int_equal(n, 1);
+  assert_true(fake_port_file_has(fake_port_file("d/plot_p_probe1.svg"), ">t sqrt(g/H)<"));
+  assert_true(fake_port_file_has(fake_port_file("d/plot_p_probe1.svg"), ">P / (rho g H)<"));
+  assert_true(fake_port_file_has(fake_port_file("d/plot_p_probe1.svg"), ">d: far-wall pressure<"));
+  r.ycols = NULL;
+  assert_int_equal(isph_plots_bytes(&r, &bytes, &err), ISPH_E_ARG); /* a y scale without --y */
+  printf("  %s\n", err.message);
+  r.xscale = r.yscale = 0;
+  r.xlabel = r.ylabel = r.title = NULL;
   r.refs[0] = "mm.csv:Z:x0.1";
   assert_int_equal(isph_plots_bytes(&r, &bytes, &err), ISPH_E_ARG);
   printf("  %s\n", err.message);
@@ -321,6 +415,7 @@ static void test_request(void **state) {
 int main(void) {
   const struct CMUnitTest tests[] = {cmocka_unit_test(test_log10), cmocka_unit_test(test_csv),
                                      cmocka_unit_test(test_figures), cmocka_unit_test(test_svg_and_png),
-                                     cmocka_unit_test(test_thinning), cmocka_unit_test(test_request)};
+                                     cmocka_unit_test(test_ledger), cmocka_unit_test(test_thinning),
+                                     cmocka_unit_test(test_request)};
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
