@@ -1,8 +1,10 @@
 /* The zlib stream compressor (src/deflate.c) against zlib's own inflate
  * (Python's zlib, tests/support/pngdecode.py): inputs that exercise literals only,
- * the longest matches, the window's slide and matches across it, and pieces
- * of any size; the streams are the same bytes however the input is cut, and
- * they compress what repeats. */
+ * the longest matches, the window's slide and matches across it, streams of
+ * many blocks, and pieces of any size; the streams are the same bytes
+ * however the input is cut, they compress what repeats, and a block takes
+ * the codes of its own symbol counts where they pay (a skewed alphabet) and
+ * the fixed ones where they do not (a few bytes). */
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
@@ -59,6 +61,12 @@ static uint32_t next(void) { /* xorshift64 (Marsaglia 2003) */
   return (uint32_t)(rng >> 32);
 }
 
+/* The type of the stream's first block (RFC 1951 section 3.2.3: BTYPE,
+ * bits 1-2 of the byte after the zlib header): 1 fixed, 2 its own codes. */
+static int first_block_type(const sink *s) { return (s->data[2] >> 1) & 3; }
+
+static int last_type; /* the first block's type of the last round trip */
+
 /* Compress, inflate with zlib, compare; the compressed size. */
 static size_t round_trip(const char *what, const unsigned char *in, size_t n) {
   sink s = compress(in, n, 0);
@@ -74,6 +82,7 @@ static size_t round_trip(const char *what, const unsigned char *in, size_t n) {
   /* the header: deflate, 32 KiB window, check bits (RFC 1950 section 2.2) */
   assert_int_equal(s.data[0], 0x78);
   assert_int_equal((s.data[0] * 256 + s.data[1]) % 31, 0);
+  last_type = first_block_type(&s);
   free(out);
   free(s.data);
   return s.len;
@@ -95,6 +104,7 @@ static void test_small_inputs(void **state) {
   round_trip("nothing", all, 0);
   round_trip("one byte", all + 7, 1);
   round_trip("two bytes", all + 200, 2);
+  assert_int_equal(last_type, 1); /* the fixed codes: a code table would cost more than the symbols */
   round_trip("every byte value once (literals 0..255)", all, 256);
   round_trip("'abc' repeated (overlapping matches)", abc, sizeof abc - 1);
 }
@@ -106,8 +116,8 @@ static void test_long_inputs(void **state) {
   assert_non_null(buf);
   if (!have_python()) skip();
   for (k = 0; k < n; k++) buf[k] = (unsigned char)next();
-  size = round_trip("random bytes (no matches)", buf, n);
-  assert_true(size < n + n / 8 + 64); /* a literal costs 8 or 9 bits */
+  size = round_trip("random bytes (no matches, 19 blocks)", buf, n);
+  assert_true(size < n + n / 100 + 64); /* a literal costs 8 bits with the block's own codes (8.4 fixed) */
   memset(buf, 255, n);
   size = round_trip("one byte value (258-byte matches)", buf, n);
   assert_true(size < n / 100); /* a 258-byte match costs about 2 bytes */
@@ -120,7 +130,11 @@ static void test_long_inputs(void **state) {
   assert_true(size < 30000 + 30000 / 8 + 4000);
   for (k = 0; k < n; k++) /* text-like: a small alphabet with short repeats */
     buf[k] = (unsigned char)("  etaoinshrdlu\n"[next() % 15]);
-  round_trip("15 letters at random", buf, n);
+  size = round_trip("15 letters at random", buf, n);
+  assert_int_equal(last_type, 2);
+  /* 3.77 bits of information a letter (14 letters, the space twice as likely): the fixed codes took
+   * 225966 bytes (6.0 bits a letter), zlib -9 (Python's zlib.compress) takes 161570 (4.31) */
+  assert_true(size < n * 9 / 16);
   free(buf);
 }
 

@@ -26,8 +26,10 @@
 /* The golden hash (FNV-1a 64) of the compressed PNG of scene() (400 x 177): the same in
  * double and float and on every platform (integer and double pixel
  * arithmetic, digits printed by src/ticks.c). Changes only with the picture:
- * a change of layout, font, colours or the PNG encoder updates it. */
-#define GOLDEN_FRAME UINT64_C(0x06f94442ec404609)
+ * a change of layout, font, colours or the PNG encoder updates it (the
+ * deflate blocks with their own Huffman codes: 0xfca02f4b7431a30a, 2996
+ * bytes; was 0x06f94442ec404609, 3908 bytes, with the fixed codes). */
+#define GOLDEN_FRAME UINT64_C(0xfca02f4b7431a30a)
 
 #define NP 40
 static isph_params prm;
