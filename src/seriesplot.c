@@ -260,6 +260,17 @@ static int all_zero(const isph_series_table *t, int c) {
   return 1;
 }
 
+/* A table column with no number in any row: a column of names (series.csv's
+ * dt_limit, the limit that bound the step) or an empty one; nothing to draw
+ * and no legend entry. */
+static int no_number(const isph_series_table *t, int c) {
+  const double *y = t->data + (size_t)c * (size_t)t->rows;
+  long i;
+  for (i = 0; i < t->rows; i++)
+    if (y[i] == y[i]) return 0;
+  return 1;
+}
+
 const double *isph_series_values(const isph_series_table *t, const isph_series_panel *p, int k) {
   return k >= 0 && k < p->ncols ? column(t, p->cols[k], p->running, p->yscale, k) : NULL;
 }
@@ -302,6 +313,7 @@ static void draw(isph_plot_surface *s, const isph_series_figure *f, const isph_s
     for (k = 0; k < sp->ncols; k++) {
       int c = sp->cols[k];
       if (sp->running && c >= 0 && all_zero(t, c)) continue; /* a ledger entry of a model not in the scene */
+      if (c >= 0 && no_number(t, c)) continue;
       memset(&ser[n], 0, sizeof ser[n]);
       ser[n].name = c == ISPH_SERIES_SUM      ? "kinetic + potential"
                     : c == ISPH_SERIES_CHANGE ? "change of kinetic + potential"

@@ -9,7 +9,8 @@
  * change of kinetic + potential since the start: include/isph/ledger.h), the
  * CG solver (iterations; relative residual on a log axis), the time step (dt
  * and any dt_* column), the pressure probes (p_probeN) and the water-level
- * gauges (level_gaugeN). With a list (isph plot --y a,b) one figure of those
+ * gauges (level_gaugeN). A column with no number in any row (a column of
+ * names, such as a dt_* column naming the binding limit) is left out. With a list (isph plot --y a,b) one figure of those
  * columns. The caller owns the table and the buffers; nothing here
  * allocates. */
 #ifndef ISPH_SERIESPLOT_H

@@ -406,6 +406,20 @@ static void test_request(void **state) {
   r.xcol = "time";
   assert_int_equal(isph_plots_bytes(&r, &bytes, &err), ISPH_E_INPUT);
   r.xcol = NULL;
+  /* a column of names (dt_limit: the limit that bound the step) after the numbers, and one inside them:
+   * read as NaN, the figures the same, the names column drawn nowhere (no legend entry) */
+  at = snprintf(text, sizeof text, "t,dt,dt_limit,cg_iters,front_x,kinetic_energy,potential_energy,dt_cfl\n");
+  for (i = 1; i <= 20 && at < (int)sizeof text - 200; i++)
+    at += snprintf(text + at, sizeof text - at, "%g,1e-4,%s,40,%g,%g,%g,2e-4\n", 0.01 * i, i % 3 ? "cfl" : "viscous",
+                   0.146 + 0.01 * i, 0.1 * i, 60 - 0.1 * i);
+  put("e/series.csv", text);
+  r.dir = "e";
+  assert_int_equal(isph_plots_bytes(&r, &bytes, &err), ISPH_OK);
+  assert_int_equal(isph_plots_write(&r, buf, bytes, &n, &err), ISPH_OK);
+  assert_int_equal(n, 4); /* front, energy, cg, dt: svg only */
+  assert_true(fake_port_file_has(fake_port_file("e/plot_dt.svg"), ">dt_cfl<"));
+  assert_false(fake_port_file_has(fake_port_file("e/plot_dt.svg"), "dt_limit"));
+  assert_true(fake_port_file_has(fake_port_file("e/plot_front.svg"), ">front x [m]<"));
   r.dir = "none";
   assert_int_equal(isph_plots_bytes(&r, &bytes, &err), ISPH_E_IO);
   free(buf);
