@@ -9,6 +9,7 @@
 #   make PORT=posix platform folder under port/ (posix, bare)
 #   make install PREFIX=/usr/local DESTDIR=
 #   make embed-check  the embedding example built against the installed library
+#   make pictures   the README pictures, tests/measured/img/ (tests/pictures.mk)
 #
 # Build variants go to their own folder: BUILD=build/clang CC=clang, etc.
 
@@ -231,7 +232,9 @@ hashes: $(FINGERPRINT)
 # tests/fuzz.mk:     make fuzz FUZZ_SECONDS=N, make memcheck
 # tests/compare.mk:  make compare (the pressure-gradient operators on three scenes, one table)
 # tests/tradeoff.mk: make tradeoff (speed/accuracy study), make bench-models
+# tests/pictures.mk: make pictures (the frames, animation and plots in tests/measured/img/)
 -include port/bare/bare.mk
 -include tests/fuzz.mk
 -include tests/compare.mk
 -include tests/tradeoff.mk
+-include tests/pictures.mk
