@@ -8,6 +8,9 @@
  * series.csv is synced before each frame enters the index, so whatever
  * stops the run (a crash, kill -9), the frames.csv / frames.pvd index only
  * ever lists complete frames and series.csv reaches the last of them.
+ * A run with PNG frames ends by writing the frames its index lists as one
+ * animated PNG, DIR/animation.png (output.animation, output.animation_delay;
+ * isph/pictures.h makes it again).
  *
  * When a step fails (NaN or infinity, CG breakdown or no convergence, a
  * particle leaving the domain, the time step below time.dt_min, a pool
