@@ -231,7 +231,9 @@ hashes: $(FINGERPRINT)
 # tests/fuzz.mk:     make fuzz FUZZ_SECONDS=N, make memcheck
 # tests/compare.mk:  make compare (the pressure-gradient operators on three scenes, one table)
 # tests/tradeoff.mk: make tradeoff (speed/accuracy study), make bench-models
+# tests/dambreak.mk: make bench-dambreak (the compact PPE's preconditioners on the dam break at three sizes)
 -include port/bare/bare.mk
 -include tests/fuzz.mk
 -include tests/compare.mk
 -include tests/tradeoff.mk
+-include tests/dambreak.mk

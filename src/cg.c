@@ -1,6 +1,6 @@
 /* Preconditioned conjugate gradient (Hestenes & Stiefel 1952), in the form
  * of Saad, "Iterative Methods for Sparse Linear Systems" (2nd ed. 2003),
- * alg. 9.1, with M = diag(A) (Jacobi) or the SSOR matrix below:
+ * alg. 9.1, with M = diag(A) (Jacobi), the SSOR matrix below or an AMG cycle:
  *   r0 = b - A x0,  z0 = M^-1 r0,  p0 = z0
  *   alpha_j = (r_j, z_j) / (A p_j, p_j)
  *   x_j+1 = x_j + alpha_j p_j,   r_j+1 = r_j - alpha_j A p_j,   z_j+1 = M^-1 r_j+1
@@ -16,7 +16,13 @@
  * three passes over the matrix (the product and two sweeps) against Jacobi's
  * one, and on the PPE takes 4-5 times fewer iterations (tests/measured/
  * speed.md); w = 1 is symmetric Gauss-Seidel.
- * Rows are swept in index order, columns past n (walls) are left out. */
+ * Rows are swept in index order, columns past n (walls) are left out.
+ *
+ * AMG (opt->amg, src/amg.c): M^-1 is one smoothed-aggregation V-cycle,
+ * built from A in prepare() (the matrix changes every solve); symmetric
+ * positive definite, so the same recurrence applies. Its count does not
+ * grow with N (compact PPE of the dam break: 9-11 per step from 4k to 94k
+ * particles, SSOR's 36-143; tests/measured/speed.md). */
 #include "cg.h"
 
 #define CG_KEY "the largest system's column count (ISPH_MAX_PARTICLES bounds it)"
@@ -25,6 +31,7 @@ void isph_cg_defaults(isph_cg_options *opt) {
   opt->tolerance = (isph_real)1e-8;
   opt->max_iterations = 1000;
   opt->ssor_omega = 0;
+  opt->amg = NULL;
 }
 
 isph_status isph_cg_carve(isph_cg_work *w, isph_arena *a, int cap, isph_error *err) {
@@ -137,11 +144,12 @@ static void ssor(const isph_csr *A, isph_real w, const isph_real *restrict inv, 
   for (i = 0; i < n; i++) z[i] *= scale;
 }
 
-/* SSOR's z = M^-1 r and p = z (when p is given); returns (r, z). */
-static isph_real ssor_step(const isph_csr *A, isph_cg_work *w, isph_real omega, isph_real *p) {
+/* SSOR's or the AMG cycle's z = M^-1 r and p = z (when p is given); returns (r, z). */
+static isph_real ssor_step(const isph_csr *A, isph_cg_work *w, const isph_cg_options *opt, isph_real *p) {
   isph_real rz = 0;
   int i;
-  ssor(A, omega, w->inv_diag, w->r, w->z);
+  if (opt->amg) isph_amg_apply(opt->amg, w->r, w->z);
+  else ssor(A, opt->ssor_omega, w->inv_diag, w->r, w->z);
   for (i = 0; i < A->n; i++) {
     rz += w->r[i] * w->z[i];
     if (p) p[i] = w->z[i];
@@ -151,8 +159,8 @@ static isph_real ssor_step(const isph_csr *A, isph_cg_work *w, isph_real omega, 
 
 /* With q = A x0: r0 = b - q, z0 = p0 = M^-1 r0, p zero on the columns past n;
  * returns (r0, z0) and sets *rr_out = (r0, r0). */
-static isph_real start(const isph_csr *A, const isph_real *restrict b, isph_cg_work *w, isph_real omega,
-                       isph_real *rr_out) {
+static isph_real start(const isph_csr *A, const isph_real *restrict b, isph_cg_work *w,
+                       const isph_cg_options *opt, isph_real *rr_out) {
   isph_real *restrict r = w->r, *restrict z = w->z, *restrict p = w->p;
   const isph_real *restrict q = w->q, *restrict inv = w->inv_diag;
   isph_real rz = 0, rr = 0;
@@ -167,19 +175,19 @@ static isph_real start(const isph_csr *A, const isph_real *restrict b, isph_cg_w
   }
   for (i = A->n; i < A->ncols; i++) p[i] = 0;
   *rr_out = rr;
-  return omega > 0 ? ssor_step(A, w, omega, p) : rz;
+  return opt->ssor_omega > 0 || opt->amg ? ssor_step(A, w, opt, p) : rz;
 }
 
 /* x += alpha p, r -= alpha q, z = M^-1 r (Jacobi in the same pass); returns
  * (r, z) and sets *rr_out = (r, r). */
 static isph_real advance(const isph_csr *A, isph_real alpha, isph_real *restrict x, isph_cg_work *w,
-                         isph_real omega, isph_real *rr_out) {
+                         const isph_cg_options *opt, isph_real *rr_out) {
   const int n = A->n;
   isph_real *restrict r = w->r, *restrict z = w->z;
   const isph_real *restrict p = w->p, *restrict q = w->q, *restrict inv = w->inv_diag;
   isph_real rz = 0, rr = 0;
   int i;
-  if (omega > 0) { /* z from the sweeps, after the whole r */
+  if (opt->ssor_omega > 0 || opt->amg) { /* z from the sweeps or the cycle, after the whole r */
     for (i = 0; i < n; i++) {
       const isph_real ri = r[i] - alpha * q[i];
       x[i] += alpha * p[i];
@@ -187,7 +195,7 @@ static isph_real advance(const isph_csr *A, isph_real alpha, isph_real *restrict
       rr += ri * ri;
     }
     *rr_out = rr;
-    return ssor_step(A, w, omega, NULL);
+    return ssor_step(A, w, opt, NULL);
   }
   for (i = 0; i < n; i++) {
     const isph_real ri = r[i] - alpha * q[i], zi = inv[i] * ri;
@@ -227,7 +235,8 @@ static isph_status not_finite(isph_error *err, int iteration, const char *what, 
 /* Before the loop: *bb = (b, b); unless b = 0 also the preconditioner, r0, z0,
  * p0, *rr = (r0, r0) and *rz = (r0, z0). */
 static isph_status prepare(const isph_csr *A, const isph_real *b, const isph_real *x, isph_cg_work *w,
-                           isph_real omega, isph_real *bb, isph_real *rr, isph_real *rz, isph_error *err) {
+                           const isph_cg_options *opt, isph_real *bb, isph_real *rr, isph_real *rz,
+                           isph_error *err) {
   isph_status st;
   int bad;
   *bb = dot(b, b, A->n);
@@ -244,9 +253,10 @@ static isph_status prepare(const isph_csr *A, const isph_real *b, const isph_rea
   }
   if (*bb == 0) return ISPH_OK;
   st = jacobi(A, w->inv_diag, err);
+  if (st == ISPH_OK && opt->amg) st = isph_amg_setup(opt->amg, A, w->inv_diag, err);
   if (st != ISPH_OK) return st;
   isph_csr_spmv(A, x, w->q);
-  *rz = start(A, b, w, omega, rr);
+  *rz = start(A, b, w, opt, rr);
   if (!isph_finite(*rr)) return not_finite(err, 0, "initial residual b - A x", w->r, A->n);
   return ISPH_OK;
 }
@@ -273,7 +283,7 @@ isph_status isph_cg_solve(const isph_csr *A, const isph_real *b, isph_real *x, i
   res->iterations = 0;
   res->residual = 0;
   st = check_args(A, w, opt, err);
-  if (st == ISPH_OK) st = prepare(A, b, x, w, opt->ssor_omega, &bb, &rr, &rz, err);
+  if (st == ISPH_OK) st = prepare(A, b, x, w, opt, &bb, &rr, &rz, err);
   if (st != ISPH_OK) return st;
   if (bb == 0) { /* the solution of A x = 0 is x = 0 */
     for (i = 0; i < A->n; i++) x[i] = 0;
@@ -290,7 +300,7 @@ isph_status isph_cg_solve(const isph_csr *A, const isph_real *b, isph_real *x, i
     pq = isph_csr_spmv_dot(A, w->p, w->q); /* q = A p, pq = (A p, p) */
     if (!isph_finite(pq)) return not_finite(err, res->iterations + 1, "product A p", w->q, A->n);
     if (!(pq > 0)) return not_spd(err, res->iterations + 1, pq);
-    rz_next = advance(A, rz / pq, x, w, opt->ssor_omega, &rr);
+    rz_next = advance(A, rz / pq, x, w, opt, &rr);
     res->iterations++;
     if (!isph_finite(rr)) return not_finite(err, res->iterations, "residual", w->r, A->n);
     rnorm = isph_sqrt(rr);

@@ -1,11 +1,13 @@
 /* Preconditioned conjugate gradient for symmetric positive definite CSR
  * systems (Hestenes & Stiefel 1952; Saad, "Iterative Methods for Sparse
- * Linear Systems", alg. 9.1), with the Jacobi or the SSOR preconditioner.
+ * Linear Systems", alg. 9.1), with the Jacobi, the SSOR or the algebraic
+ * multigrid (amg.h) preconditioner.
  * Dot products and sweeps run in index order, so the result does not depend
  * on the build. */
 #ifndef ISPH_CG_H
 #define ISPH_CG_H
 
+#include "amg.h"
 #include "arena.h"
 #include "csr.h"
 
@@ -13,9 +15,10 @@ typedef struct isph_cg_options {
   isph_real tolerance; /* stop when ||b - A x|| <= tolerance ||b|| */
   int max_iterations;  /* give up after this many iterations (ISPH_E_SOLVER) */
   isph_real ssor_omega; /* 0: Jacobi, M = diag(A); in (0, 2): SSOR with this relaxation factor */
+  isph_amg *amg;        /* not NULL: M^-1 = one AMG V-cycle (src/amg.c), set up from A in each solve */
 } isph_cg_options;
 
-/* tolerance 1e-8, 1000 iterations, Jacobi. */
+/* tolerance 1e-8, 1000 iterations, Jacobi (no AMG). */
 void isph_cg_defaults(isph_cg_options *opt);
 
 typedef struct isph_cg_result {

@@ -11,7 +11,7 @@
  * CHOICESn, which takes exactly n names) and the name table, and the static
  * checks hold the name and description tables to the enumeration's COUNT. */
 #define KERNEL_NAMES "wendland", "cubic", "quintic"
-#define PRECOND_NAMES "jacobi", "ssor"
+#define PRECOND_NAMES "jacobi", "ssor", "amg"
 #define FS_NAMES "implicit", "explicit", "none"
 #define PGRAD_NAMES "difference", "symmetric", "difference_kgc", "sum", "hu_adams", "density_weighted"
 #define PERM_NAMES "seed", "kozeny_carman"
@@ -31,7 +31,8 @@ static const char *const kernel_names[] = {KERNEL_NAMES};
 static const char *const kernel_texts[] = {"Wendland C2", "cubic spline (Monaghan 1992)",
                                            "quintic spline (Morris 1997)"};
 static const char *const precond_names[] = {PRECOND_NAMES};
-static const char *const precond_texts[] = {"Jacobi (the diagonal)", "SSOR (symmetric successive over-relaxation)"};
+static const char *const precond_texts[] = {"Jacobi (the diagonal)", "SSOR (symmetric successive over-relaxation)",
+                                            "AMG (smoothed-aggregation multigrid V-cycle)"};
 static const char *const fs_names[] = {FS_NAMES};
 static const char *const fs_texts[] = {"implicit (virtual linear-pressure completion)", "explicit (P = 0 rows)",
                                        "none (closed box, zero-mean pressure)"};
@@ -146,9 +147,12 @@ static const isph_key keys[] = {
 
     REAL("solver.tolerance", cg_tolerance, 1e-8, 1e-14, 0.1, "-", "CG relative residual"),
     INT("solver.max_iterations", cg_max_iterations, 2000, 1, 1000000, "-", "CG iteration cap"),
-    ENUM("solver.preconditioner", preconditioner, ISPH_PRECOND_SSOR, CHOICES2(PRECOND_NAMES),
-         "CG preconditioner: the diagonal, or symmetric successive over-relaxation (src/cg.c)"),
+    ENUM("solver.preconditioner", preconditioner, ISPH_PRECOND_SSOR, CHOICES3(PRECOND_NAMES),
+         "CG preconditioner of the compact PPE: the diagonal, symmetric successive over-relaxation (src/cg.c), "
+         "or a smoothed-aggregation multigrid V-cycle (src/amg.c)"),
     REAL("solver.ssor_omega", ssor_omega, 1.7, 0.1, 1.99, "-", "relaxation factor of the SSOR preconditioner"),
+    REAL("solver.amg_strength", amg_strength, 0.08, 0, 0.9, "-",
+         "AMG strength threshold theta: a_ij couples i and j when a_ij^2 > theta^2 a_ii a_jj"),
     ENUM("solver.free_surface", free_surface, ISPH_FS_IMPLICIT, CHOICES3(FS_NAMES),
          "free-surface pressure treatment: virtual particles complete a truncated support (implicit), or "
          "P = 0 where div r < fs_threshold (explicit)"),

@@ -198,6 +198,7 @@ isph_status isph_ppe_solve(isph_sim *s, isph_real dt, isph_error *err) {
   if (opt.tolerance < (isph_real)(100 * ISPH_REAL_EPS)) opt.tolerance = (isph_real)(100 * ISPH_REAL_EPS);
   opt.max_iterations = s->prm.cg_max_iterations;
   opt.ssor_omega = s->prm.preconditioner == ISPH_PRECOND_SSOR ? s->prm.ssor_omega : 0;
+  opt.amg = s->prm.preconditioner == ISPH_PRECOND_AMG ? &s->amg : NULL;
   st = isph_cg_solve(&A, s->rhs, s->p, &s->cg, &opt, &res, err);
   s->stats.cg_iterations = res.iterations;
   s->stats.cg_residual = res.residual;

@@ -94,6 +94,13 @@ static isph_status carve(isph_sim *s, isph_arena *a, isph_error *err) {
   TAKE(s->mat, np, "PPE matrix values");
   st = isph_cg_carve(&s->cg, a, n, err);
   if (st) return st;
+  /* the multigrid hierarchy of the compact PPE (nf rows; the exact
+   * projection's CG is Jacobi-preconditioned, projection.c) */
+  a->group = ISPH_MODEL_AMG;
+  if (s->prm.projection == ISPH_PROJ_COMPACT && s->prm.preconditioner == ISPH_PRECOND_AMG)
+    st = isph_amg_carve(&s->amg, a, nf, np, s->prm.amg_strength, err);
+  a->group = ISPH_MODEL_CORE;
+  if (st) return st;
   return isph_grid_carve(&s->grid, a, n, np, err);
 }
 
@@ -144,6 +151,7 @@ static const struct {
 } model_info[] = {{"single-fluid ISPH core", "", 1},
               {"pressure gradient G2+KGC", "", 1},
               {"implicit free surface", "", 1},
+              {"AMG preconditioner", "", 1},
               {"two fluids (concentration)", "ISPH_WITH_MULTIFLUID", ISPH_WITH_MULTIFLUID},
               {"SPS turbulence", "ISPH_WITH_SPS", ISPH_WITH_SPS},
               {"porous media", "ISPH_WITH_POROUS", ISPH_WITH_POROUS}};

@@ -86,9 +86,27 @@
 #define ISPH_TRACE_MAX 512
 #endif
 /* Arrays of the memory plan (isph_sim_plan, isph info): every array the
- * arena holds. */
+ * arena holds: a scene's 53 at most, and the AMG hierarchy's three per level
+ * (but the finest's matrix and the coarsest's prolongation) and three more,
+ * 31 at ISPH_AMG_MAX_LEVELS = 10. */
 #ifndef ISPH_PLAN_MAX
-#define ISPH_PLAN_MAX 64
+#define ISPH_PLAN_MAX 96
+#endif
+/* Levels of the AMG preconditioner (solver.preconditioner = amg, src/amg.c)
+ * at most, the finest included. */
+#ifndef ISPH_AMG_MAX_LEVELS
+#define ISPH_AMG_MAX_LEVELS 10
+#endif
+/* Rows up to which an AMG level is the coarsest, solved by its dense
+ * Cholesky factor (n (n + 1) / 2 reals carved for this many rows). */
+#ifndef ISPH_AMG_COARSEST
+#define ISPH_AMG_COARSEST 64
+#endif
+/* The AMG carving's coarsening per level: each coarse level is carved for
+ * 1 / ISPH_AMG_PLAN_RATIO of the rows above (half below 8 ISPH_AMG_COARSEST
+ * rows); a set-up that coarsens less stops its hierarchy there. */
+#ifndef ISPH_AMG_PLAN_RATIO
+#define ISPH_AMG_PLAN_RATIO 5
 #endif
 /* --set options (and --until, --every, --steps) one isph command line takes. */
 #ifndef ISPH_CLI_MAX_SETS
@@ -144,6 +162,9 @@
 #endif
 #if ISPH_RUN_PATH_MAX < 64 || ISPH_RUN_NAME_MAX < 24 || ISPH_RUN_LINE_MAX < 256
 #error "ISPH_RUN_PATH_MAX >= 64, ISPH_RUN_NAME_MAX >= 24 (frame_NNNNNNNN.vtp) and ISPH_RUN_LINE_MAX >= 256 are required"
+#endif
+#if ISPH_AMG_MAX_LEVELS < 1 || ISPH_AMG_MAX_LEVELS > 10 || ISPH_AMG_COARSEST < 1 || ISPH_AMG_PLAN_RATIO < 2
+#error "ISPH_AMG_MAX_LEVELS in [1, 10] (src/amg.c names ten levels), ISPH_AMG_COARSEST >= 1 and ISPH_AMG_PLAN_RATIO >= 2 are required"
 #endif
 #if ISPH_PNG_MAX_SIDE < 16 || ISPH_PNG_MAX_SIDE > 16384 || ISPH_WRITER_BUF < 256
 #error "ISPH_PNG_MAX_SIDE in [16, 16384] and ISPH_WRITER_BUF >= 256 are required"

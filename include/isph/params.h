@@ -25,6 +25,7 @@ typedef enum isph_kernel_kind { /* kernel */
 typedef enum isph_preconditioner { /* solver.preconditioner */
   ISPH_PRECOND_JACOBI = 0, /* M = diag(A) */
   ISPH_PRECOND_SSOR = 1,   /* symmetric successive over-relaxation, factor solver.ssor_omega */
+  ISPH_PRECOND_AMG = 2,    /* smoothed-aggregation multigrid V-cycle (src/amg.c), solver.amg_strength */
   ISPH_PRECOND_COUNT
 } isph_preconditioner;
 
@@ -123,6 +124,7 @@ typedef struct isph_params {
   int cg_max_iterations;
   int preconditioner;     /* isph_preconditioner */
   isph_real ssor_omega;   /* SSOR relaxation factor, in (0, 2) */
+  isph_real amg_strength; /* AMG strength threshold theta */
   int free_surface;       /* isph_fs_mode */
   isph_real fs_threshold; /* div r below this: free surface (2D: 1.5) */
   isph_real fs_implicit_limit; /* implicit completion applied where div r < this */
@@ -186,7 +188,7 @@ typedef struct isph_params {
  * wall, scalar, porous: ISPH_MAX_RECTS entries each; probe, gauge:
  * ISPH_MAX_PROBES each) add one slot per entry (src/keys.c checks its table
  * against this count at compile time). */
-#define ISPH_PARAMS_SINGLE_KEYS 58
+#define ISPH_PARAMS_SINGLE_KEYS 59
 /* Ints of the line table isph_params_load fills: the line of each key. */
 #define ISPH_PARAMS_LINES (ISPH_PARAMS_SINGLE_KEYS + 5 * ISPH_MAX_RECTS + 2 * ISPH_MAX_PROBES)
 
