@@ -7,10 +7,11 @@
 #                         simulated time, with the default preconditioner and the previous default
 #                         (SSOR) in the same run: particles, steps, CG iterations per step, wall s per
 #                         simulated second, us per particle-step, arena bytes per particle and the
-#                         ratios; about a minute of cpu (the finest scene runs 36 steps only).
-#                         DAMBREAK_ARGS passes options (tests/bench/dambreak_bench.c), e.g.
-#                         DAMBREAK_ARGS="--sizes 40,105 --until 0.25" or "--pc amg,ssor,jacobi", or
-#                         "--restart FRAME.bin" (one size).
+#                         ratios; then the case's own exact projection (its Jacobi CG) at each size,
+#                         the scheme make run runs. A few minutes of cpu (the finest scene runs 36
+#                         steps only). DAMBREAK_ARGS passes options (tests/bench/dambreak_bench.c),
+#                         e.g. DAMBREAK_ARGS="--sizes 40,105 --until 0.25" or "--pc amg,ssor,jacobi",
+#                         "--exact 0" (no exact-projection rows) or "--restart FRAME.bin" (one size).
 DAMBREAK_ARGS ?=
 DAMBREAK_BIN = $(BUILD)/tests/dambreak_bench
 

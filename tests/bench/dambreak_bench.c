@@ -11,10 +11,13 @@
  * arena bytes per particle; then, per resolution, the ratio of the baseline's
  * (the last preconditioner listed) wall time to each other's. For an AMG run
  * also the hierarchy of the last step and the cost of one set-up and one
- * V-cycle on its matrix (median of 7 repetitions).
+ * V-cycle on its matrix (median of 7 repetitions). Last, per resolution, the
+ * case's own scheme (precond "exact": solver.projection = exact, its CG
+ * Jacobi-preconditioned whatever solver.preconditioner says) with its
+ * iterations per step, the scheme that make run runs; --exact 0 leaves it out.
  *
  *   dambreak_bench [--sizes 40,105,210] [--until 0.25,0.05,0.01] [--steps N]
- *                  [--pc amg,ssor] [--set KEY=VALUE]... [--restart FILE]
+ *                  [--pc amg,ssor] [--exact 1] [--set KEY=VALUE]... [--restart FILE]
  *
  * --sizes: particles across the column (a = 0.146 m); --until: simulated
  * time per size (the last one repeats); --steps: a fixed step count instead;
@@ -34,9 +37,10 @@
 #define MAX_SETS 48
 #define SET_LEN 160
 #define COLUMN 0.146 /* a [m] */
+#define PC_EXACT (-1) /* the exact projection (src/projection.c) in place of a preconditioner */
 
 typedef struct bench_args {
-  int nsizes, npcs, nsets, steps;
+  int nsizes, npcs, nsets, steps, exact;
   int sizes[MAX_SIZES];
   double until[MAX_SIZES];
   int pcs[MAX_PCS];
@@ -50,7 +54,9 @@ typedef struct run_result {
 } run_result;
 
 /* solver.preconditioner's name of value k (src/keys.c). */
-static const char *pc_name(int k) { return isph_params_choice(ISPH_CHOICE_PRECONDITIONER, k); }
+static const char *pc_name(int k) {
+  return k == PC_EXACT ? "exact" : isph_params_choice(ISPH_CHOICE_PRECONDITIONER, k);
+}
 
 static int pc_index(const char *name) {
   int k;
@@ -73,7 +79,7 @@ static int parse_list(const char *s, double *out, int max) {
 
 static int usage(void) {
   fprintf(stderr, "usage: dambreak_bench [--sizes 40,105,210] [--until 0.25,0.05,0.01] [--steps N] "
-                  "[--pc amg,ssor] [--set KEY=VALUE]... [--restart FILE]\n");
+                  "[--pc amg,ssor] [--exact 1] [--set KEY=VALUE]... [--restart FILE]\n");
   return 2;
 }
 
@@ -86,6 +92,7 @@ static int parse(int argc, char **argv, bench_args *b) {
   b->until[0] = 0.25, b->until[1] = 0.05, b->until[2] = 0.01;
   b->npcs = 2;
   b->pcs[0] = ISPH_PRECOND_AMG, b->pcs[1] = ISPH_PRECOND_SSOR;
+  b->exact = 1;
   for (i = 1; i < argc; i++) {
     const char *a = argv[i], *val = i + 1 < argc ? argv[i + 1] : NULL;
     if (!val) return usage();
@@ -102,6 +109,8 @@ static int parse(int argc, char **argv, bench_args *b) {
       for (k = 0; k < MAX_SIZES; k++) b->until[k] = v[k < n ? k : n - 1];
     } else if (!strcmp(a, "--steps")) {
       b->steps = atoi(val);
+    } else if (!strcmp(a, "--exact")) {
+      b->exact = atoi(val);
     } else if (!strcmp(a, "--pc")) {
       char name[16];
       const char *s = val;
@@ -128,8 +137,8 @@ static int parse(int argc, char **argv, bench_args *b) {
 }
 
 /* The case keys of the dam break at `across` particles across the column
- * (tests/support/tradeoff_cases.c geometry), the compact projection, the
- * preconditioner and the user's. */
+ * (tests/support/tradeoff_cases.c geometry), the compact projection and the
+ * preconditioner (or the exact projection), and the user's. */
 static int overrides(const bench_args *b, int across, int pc, char sets[][SET_LEN]) {
   const double dx = COLUMN / across, w = 3 * dx, tank = 4 * COLUMN;
   int k = 0, i;
@@ -138,8 +147,12 @@ static int overrides(const bench_args *b, int across, int pc, char sets[][SET_LE
   snprintf(sets[k++], SET_LEN, "wall.1=%.17g %.17g %.17g 0", -w, -w, tank + w);
   snprintf(sets[k++], SET_LEN, "wall.2=%.17g 0 0 0.40", -w);
   snprintf(sets[k++], SET_LEN, "wall.3=%.17g 0 %.17g 0.40", tank, tank + w);
-  snprintf(sets[k++], SET_LEN, "solver.projection=compact");
-  snprintf(sets[k++], SET_LEN, "solver.preconditioner=%s", pc_name(pc));
+  if (pc == PC_EXACT) {
+    snprintf(sets[k++], SET_LEN, "solver.projection=exact");
+  } else {
+    snprintf(sets[k++], SET_LEN, "solver.projection=compact");
+    snprintf(sets[k++], SET_LEN, "solver.preconditioner=%s", pc_name(pc));
+  }
   for (i = 0; i < b->nsets; i++) snprintf(sets[k++], SET_LEN, "%s", b->sets[i]);
   return k;
 }
@@ -236,7 +249,7 @@ int main(int argc, char **argv) {
   int i, k;
   if (parse(argc, argv, &b)) return 2;
   printf("dam break of cases/dam_break.case, geometry rescaled with dx, solver.projection = compact: the CG\n"
-         "preconditioners of the compact PPE (the case's exact projection has its own Jacobi CG)\n");
+         "preconditioners of the compact PPE; 'exact': the case's exact projection, its own Jacobi CG\n");
   printf("%-6s %8s %7s %-7s %7s %6s %8s %9s %10s %9s %8s\n", "size", "parts", "fluid", "precond", "sim_s", "steps",
          "wall_s", "cg/step", "wall/sim_s", "us/pt-st", "B/part");
   for (i = 0; i < b.nsizes; i++) {
@@ -249,6 +262,7 @@ int main(int argc, char **argv) {
              (res[b.npcs - 1].wall / res[b.npcs - 1].sim_time) / (res[k].wall / res[k].sim_time),
              ((double)res[b.npcs - 1].iterations / res[b.npcs - 1].steps) /
                  ((double)res[k].iterations / res[k].steps));
+    if (b.exact && run(&b, b.sizes[i], PC_EXACT, &res[0])) return 1;
   }
   return 0;
 }
