@@ -21,8 +21,8 @@
  * AMG (opt->amg, src/amg.c): M^-1 is one smoothed-aggregation V-cycle,
  * built from A in prepare() (the matrix changes every solve); symmetric
  * positive definite, so the same recurrence applies. Its count does not
- * grow with N (compact PPE of the dam break: 9-11 per step from 4k to 94k
- * particles, SSOR's 36-143; tests/measured/speed.md). */
+ * grow with N (compact PPE of the dam break: 10-11 per step from 4k to 94k
+ * particles, SSOR's 50-144; tests/measured/speed.md). */
 #include "cg.h"
 
 #define CG_KEY "the largest system's column count (ISPH_MAX_PARTICLES bounds it)"

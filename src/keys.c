@@ -147,7 +147,7 @@ static const isph_key keys[] = {
 
     REAL("solver.tolerance", cg_tolerance, 1e-8, 1e-14, 0.1, "-", "CG relative residual"),
     INT("solver.max_iterations", cg_max_iterations, 2000, 1, 1000000, "-", "CG iteration cap"),
-    ENUM("solver.preconditioner", preconditioner, ISPH_PRECOND_SSOR, CHOICES3(PRECOND_NAMES),
+    ENUM("solver.preconditioner", preconditioner, ISPH_PRECOND_AMG, CHOICES3(PRECOND_NAMES),
          "CG preconditioner of the compact PPE: the diagonal, symmetric successive over-relaxation (src/cg.c), "
          "or a smoothed-aggregation multigrid V-cycle (src/amg.c)"),
     REAL("solver.ssor_omega", ssor_omega, 1.7, 0.1, 1.99, "-", "relaxation factor of the SSOR preconditioner"),

@@ -26,13 +26,19 @@
  * own solve (walls.c); the still tank and the dam break with the energy-bounded,
  * centre-keeping shifts (shift.c); the dam break with the exact projection,
  * its case's setting now (projection.c); the Poiseuille channel with the
- * volume source's time scale dt_flow (its step is bound by the viscosity). */
+ * volume source's time scale dt_flow (its step is bound by the viscosity);
+ * the still tank and the Poiseuille channel with the AMG preconditioner
+ * (src/amg.c), the default of solver.preconditioner since: the compact PPE
+ * solved to the same tolerance in fewer iterations (over these 20 steps 6.6 /
+ * 8.1 CG iterations per step against SSOR's 32.4 / 22.4; float 3.0 / 5.5
+ * against 14.7 / 17.4), other bits. The dam break's exact projection has its
+ * own Jacobi CG (projection.c): the same bits. */
 #if ISPH_REAL_FLOAT
-static const uint64_t golden[REGRESS_NCASES] = {UINT64_C(0x980c5931f60b01a8), UINT64_C(0x51a11fd2d9e48620),
-                                                UINT64_C(0x06d772d5804c6b47)};
+static const uint64_t golden[REGRESS_NCASES] = {UINT64_C(0x715a61a7c69b8984), UINT64_C(0x51a11fd2d9e48620),
+                                                UINT64_C(0xb9fc54ea09f07171)};
 #else
-static const uint64_t golden[REGRESS_NCASES] = {UINT64_C(0x91c17cb0fe9e9e68), UINT64_C(0x84f944ff9b060ac0),
-                                                UINT64_C(0xe24289dce65049a4)};
+static const uint64_t golden[REGRESS_NCASES] = {UINT64_C(0x360c40ed120761a4), UINT64_C(0x84f944ff9b060ac0),
+                                                UINT64_C(0x63a7d56d8acae45d)};
 #endif
 
 static void test_golden(void **state) {
