@@ -233,8 +233,10 @@ hashes: $(FINGERPRINT)
 # tests/compare.mk:  make compare (the pressure-gradient operators on three scenes, one table)
 # tests/tradeoff.mk: make tradeoff (speed/accuracy study), make bench-models
 # tests/pictures.mk: make pictures (the frames, animation and plots in tests/measured/img/)
+# tests/dambreak.mk: make bench-dambreak (the compact PPE's preconditioners on the dam break at three sizes)
 -include port/bare/bare.mk
 -include tests/fuzz.mk
 -include tests/compare.mk
 -include tests/tradeoff.mk
 -include tests/pictures.mk
+-include tests/dambreak.mk

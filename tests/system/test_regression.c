@@ -31,13 +31,19 @@
  * part of the fingerprint, the version in the header is); every case again
  * with the steps landing on every output time (dtctl.c: each interval to the
  * next output time crossed in equal steps, a little shorter than the limit,
- * from the first step on). */
+ * from the first step on);
+ * the still tank and the Poiseuille channel with the AMG preconditioner
+ * (src/amg.c), the default of solver.preconditioner since: the compact PPE
+ * solved to the same tolerance in fewer iterations (over these 20 steps 6.6 /
+ * 8.1 CG iterations per step against SSOR's 32.4 / 22.4; float 3.0 / 5.5
+ * against 14.7 / 17.4), other bits. The dam break's exact projection has its
+ * own Jacobi CG (projection.c): the same bits. */
 #if ISPH_REAL_FLOAT
-static const uint64_t golden[REGRESS_NCASES] = {UINT64_C(0x68276cf7aa5fbd0c), UINT64_C(0x00c29819deca79aa),
-                                                UINT64_C(0x85b50f925899993a)};
+static const uint64_t golden[REGRESS_NCASES] = {UINT64_C(0x18809b3a5420d2b0), UINT64_C(0x00c29819deca79aa),
+                                                UINT64_C(0xc285467e46e5e1d6)};
 #else
-static const uint64_t golden[REGRESS_NCASES] = {UINT64_C(0x9eed32e2a72524df), UINT64_C(0xa7b49d3ed907f33d),
-                                                UINT64_C(0x60d2c80ac538da52)};
+static const uint64_t golden[REGRESS_NCASES] = {UINT64_C(0xecc25263d8e7bb4d), UINT64_C(0xa7b49d3ed907f33d),
+                                                UINT64_C(0x46a9a93e69b44f10)};
 #endif
 
 static void test_golden(void **state) {

@@ -85,10 +85,9 @@ static void test_multi_key_lines(void **state) {
   expect_at("fluid.1 = 0 0 0.5 0.5\nwall.1 = 0 0 0.5 2\n", NULL, 0, 2, "wall.1 is not inside");
   expect_at("fluid.1 = 0 0 0.5 0.5\ndisc.1 = 0.5 0.5 0.8\n", NULL, 0, 2, "disc.1 is not inside");
   expect_at("init.flow = strain\nfluid.1 = 0 0 0.5 0.5\n", NULL, 0, 1, "init.flow = strain");
-  /* porous.1 with the default (implicit) free surface: porous.1's line; set later, the key's */
-  expect_at("fluid.1 = 0 0 1 1\nporous.1 = 0 0 1 0.5 0.4 0.01 150\n", NULL, 0, 2, "solver.free_surface");
-  expect_at("porous.1 = 0 0 1 0.5 0.4 0.01 150\nfluid.1 = 0 0 1 1\nsolver.free_surface = implicit\n", NULL, 0, 3,
-            "solver.free_surface");
+  /* porous.1 with an operator that carries no porosity: the later of porous.1's line and the key's */
+  expect_at("solver.pressure_gradient = sum\nfluid.1 = 0 0 1 1\nporous.1 = 0 0 1 0.5 0.4 0.01 150\n", NULL, 0, 3,
+            "solver.pressure_gradient");
   expect_at("solver.free_surface = explicit\nporous.1 = 0 0 1 0.5 0.4 0.01 150\nfluid.1 = 0 0 1 1\n"
             "solver.pressure_gradient = sum\n",
             NULL, 0, 4, "solver.pressure_gradient");
