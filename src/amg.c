@@ -253,8 +253,10 @@ static int aggregate_rest(isph_amg *m, const isph_amg_level *L, int nc) {
     if (agg[i] != FREE) continue;
     for (k = A->row[i]; k < A->row[i + 1]; k++) {
       const int j = A->col[k];
-      const isph_real s = A->val[k] * A->val[k] * L->inv_diag[j];
-      if (strong(L, i, j, A->val[k]) && agg[j] >= 0 && s > best) {
+      isph_real s;
+      if (!strong(L, i, j, A->val[k])) continue; /* a wall column j >= n has no inv_diag[j] */
+      s = A->val[k] * A->val[k] * L->inv_diag[j];
+      if (agg[j] >= 0 && s > best) {
         best = s;
         join[i] = agg[j];
       }
