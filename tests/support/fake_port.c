@@ -81,6 +81,16 @@ static fake_file *find(const char *name) {
 
 const fake_file *fake_port_file(const char *name) { return find(name); }
 
+const fake_file *fake_port_file_in(const char *dir, const char *name) {
+  char full[FAKE_NAME_MAX];
+  snprintf(full, sizeof full, "%s/%s", dir, name);
+  return find(full);
+}
+
+int fake_file_same(const fake_file *a, const fake_file *b) {
+  return a && b && a->len == b->len && memcmp(a->data, b->data, a->len) == 0;
+}
+
 long fake_port_bytes_written(void) { return bytes_written; }
 
 int fake_port_files_ending(const char *suffix, const char **first) {

@@ -26,6 +26,10 @@ void fake_port_fail_open(int flag);
 void fake_port_fail_after(long bytes);
 /* The captured file of that name (latest), or NULL. */
 const fake_file *fake_port_file(const char *name);
+/* The file DIR/NAME, or NULL. */
+const fake_file *fake_port_file_in(const char *dir, const char *name);
+/* Both exist and hold the same bytes. */
+int fake_file_same(const fake_file *a, const fake_file *b);
 /* 1 when the text part occurs in the captured file f (NULL: 0); the file's
  * bytes are not NUL-terminated. */
 int fake_port_file_has(const fake_file *f, const char *part);

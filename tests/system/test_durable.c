@@ -42,15 +42,6 @@ static isph_run_options options(const char *dir, int restart) {
   return o;
 }
 
-static const fake_file *file(const char *dir, const char *name) {
-  char full[FAKE_NAME_MAX];
-  snprintf(full, sizeof full, "%s/%s", dir, name);
-  return fake_port_file(full);
-}
-
-static int same_file(const fake_file *a, const fake_file *b) {
-  return a && b && a->len == b->len && memcmp(a->data, b->data, a->len) == 0;
-}
 
 /* A captured file as a NUL-terminated heap copy (free it). */
 static char *text_of(const fake_file *f) {
@@ -68,7 +59,7 @@ static void expect_text(const char *text, const char *part) {
 
 /* The step of the last complete row of dir/series.csv (0: none). */
 static long last_series_step(const char *dir) {
-  char *t = text_of(file(dir, "series.csv")), *line, *end;
+  char *t = text_of(fake_port_file_in(dir, "series.csv")), *line, *end;
   long last = 0;
   for (line = t; (end = strchr(line, '\n')) != NULL; line = end + 1) {
     char *p = line;
@@ -85,7 +76,7 @@ static long last_series_step(const char *dir) {
  * .vtp is closed and frames.pvd names it), and series.csv reaches the last
  * of them. Returns the frames listed; *last gets the last one's .bin name. */
 static int check_folder(const char *dir, char *last, size_t n) {
-  char *index = text_of(file(dir, "frames.csv")), *pvd = text_of(file(dir, "frames.pvd")), *line, *end;
+  char *index = text_of(fake_port_file_in(dir, "frames.csv")), *pvd = text_of(fake_port_file_in(dir, "frames.pvd")), *line, *end;
   int frames = 0;
   long step = 0;
   last[0] = '\0';
@@ -101,7 +92,7 @@ static int check_folder(const char *dir, char *last, size_t n) {
     snprintf(stem, sizeof stem, "%.*s", (int)(strlen(comma + 1) - 4), comma + 1);
     snprintf(name, sizeof name, "%s/%s.bin", dir, stem);
     if (isph_state_verify(name, &info, &err) != ISPH_OK) fail_msg("listed frame %s: %s", name, err.message);
-    if (!fake_port_file_has(file(dir, comma + 1), "</VTKFile>")) fail_msg("listed frame %s.vtp is not complete", stem);
+    if (!fake_port_file_has(fake_port_file_in(dir, comma + 1), "</VTKFile>")) fail_msg("listed frame %s.vtp is not complete", stem);
     if (!strstr(pvd, comma + 1)) fail_msg("frames.pvd does not list %s", comma + 1);
     snprintf(last, n, "%s", name);
     step = info.step;
@@ -156,12 +147,12 @@ static void test_killed_anywhere(void **state) {
   fake_port_reset();
   assert_int_equal(run_from_last("ref", -1, &straight), ISPH_OK);
   total = fake_port_bytes_written();
-  ref_series = *file("ref", "series.csv");
-  ref_index = *file("ref", "frames.csv");
+  ref_series = *fake_port_file_in("ref", "series.csv");
+  ref_index = *fake_port_file_in("ref", "frames.csv");
   ref_series.data = malloc(ref_series.len);
-  memcpy(ref_series.data, file("ref", "series.csv")->data, ref_series.len);
+  memcpy(ref_series.data, fake_port_file_in("ref", "series.csv")->data, ref_series.len);
   ref_index.data = malloc(ref_index.len);
-  memcpy(ref_index.data, file("ref", "frames.csv")->data, ref_index.len);
+  memcpy(ref_index.data, fake_port_file_in("ref", "frames.csv")->data, ref_index.len);
   for (k = 1; k <= 10; k++) {
     char last[FAKE_NAME_MAX];
     long at = total * k / 11, again = total * (11 - k) / 23;
@@ -170,7 +161,7 @@ static void test_killed_anywhere(void **state) {
     assert_int_equal(run_from_last("k", at, &h), ISPH_OK); /* killed: runs on blind */
     assert_true(fake_port_killed());
     listed = check_folder("k", last, sizeof last);
-    assert_non_null(file("k", "isph.lock")); /* left by the killed run */
+    assert_non_null(fake_port_file_in("k", "isph.lock")); /* left by the killed run */
     assert_int_equal(run_from_last("k", again, &h), ISPH_OK); /* the restart, killed too */
     relisted = check_folder("k", last, sizeof last);
     assert_true(relisted >= listed); /* a killed restart loses nothing the run before had kept */
@@ -178,9 +169,9 @@ static void test_killed_anywhere(void **state) {
     printf("  killed at byte %ld of %ld (%d frames listed), its restart at byte %ld (%d): %016llx\n", at, total,
            listed, again, relisted, (unsigned long long)h);
     assert_true(h == straight);
-    assert_true(same_file(file("k", "series.csv"), &ref_series));
-    assert_true(same_file(file("k", "frames.csv"), &ref_index));
-    assert_null(file("k", "isph.lock")); /* removed at the end */
+    assert_true(fake_file_same(fake_port_file_in("k", "series.csv"), &ref_series));
+    assert_true(fake_file_same(fake_port_file_in("k", "frames.csv"), &ref_index));
+    assert_null(fake_port_file_in("k", "isph.lock")); /* removed at the end */
     expect_text(fake_port_log_text(), "taken over");
   }
   free(ref_series.data);
@@ -203,15 +194,15 @@ static void test_lock(void **state) {
   printf("  %s\n", err.message);
   expect_text(err.message, "process 4242");
   expect_text(err.message, "l/isph.lock");
-  assert_null(file("l", "series.csv"));
-  assert_null(file("l", "frames.csv"));
-  assert_true(fake_port_file_has(file("l", "isph.lock"), "pid 4242"));
+  assert_null(fake_port_file_in("l", "series.csv"));
+  assert_null(fake_port_file_in("l", "frames.csv"));
+  assert_true(fake_port_file_has(fake_port_file_in("l", "isph.lock"), "pid 4242"));
   /* that process ended without removing it: taken over with a notice, removed at the end */
   fake_port_set_alive(4242, 0);
   assert_int_equal(isph_run(s, &o, &rs, &err), ISPH_OK);
   expect_text(fake_port_log_text(), "left by process 4242, which is not running");
-  assert_null(file("l", "isph.lock"));
-  assert_non_null(file("l", "series.csv"));
+  assert_null(fake_port_file_in("l", "isph.lock"));
+  assert_non_null(fake_port_file_in("l", "series.csv"));
   /* an empty lock (a run killed as it made it) is taken over too */
   fake_port_put_file("l/isph.lock", "", 0);
   s->prm.max_steps = 26;
@@ -243,7 +234,7 @@ static void test_restart_bookkeeping(void **state) {
   assert_int_equal(isph_run(a, &o, &rs, &err), ISPH_OK);
   printf("  %d frames, series.csv synced %d times\n", rs.nframes, fake_port_syncs("r/series.csv"));
   assert_true(fake_port_syncs("r/series.csv") >= rs.nframes);
-  assert_non_null(file("r", "frame_000004.bin"));
+  assert_non_null(fake_port_file_in("r", "frame_000004.bin"));
   /* from frame 2 */
   b = load("cases/dam_break_small.case", kill_sets, 2);
   assert_int_equal(isph_state_read(b, "r/frame_000002.bin", &err), ISPH_OK);
@@ -254,9 +245,9 @@ static void test_restart_bookkeeping(void **state) {
   expect_text(fake_port_log_text(), "r/series.csv cut back to the restart's step");
   expect_text(fake_port_log_text(), "moved to r/series.csv.prev");
   expect_text(fake_port_log_text(), "removed the files of");
-  assert_null(file("r", "frame_000004.bin"));
-  assert_null(file("r", "frame_000004.vtp"));
-  assert_non_null(file("r", "frame_000002.bin"));
+  assert_null(fake_port_file_in("r", "frame_000004.bin"));
+  assert_null(fake_port_file_in("r", "frame_000004.vtp"));
+  assert_non_null(fake_port_file_in("r", "frame_000002.bin"));
   assert_int_equal(rs.nframes, 3);
   assert_int_equal(last_series_step("r"), b->step);
   assert_true(last_series_step("r") < a->step);
@@ -265,7 +256,7 @@ static void test_restart_bookkeeping(void **state) {
   b->prm.max_steps = KILL_STEPS;
   assert_int_equal(isph_run(b, &o, &rs, &err), ISPH_OK);
   {
-    char *t = text_of(file("n", "frames.csv"));
+    char *t = text_of(fake_port_file_in("n", "frames.csv"));
     printf("  n/frames.csv:\n%s", t);
     expect_text(t, "\n2,");
     expect_text(t, ",frame_000002.vtp\n");
@@ -279,8 +270,8 @@ static void test_restart_bookkeeping(void **state) {
   o.restart = 0;
   assert_int_equal(isph_run(a, &o, &rs, &err), ISPH_OK);
   assert_int_equal(rs.nframes, 2);
-  assert_null(file("r", "frame_000002.bin"));
-  assert_null(file("r", "frame_000003.vtp"));
+  assert_null(fake_port_file_in("r", "frame_000002.bin"));
+  assert_null(fake_port_file_in("r", "frame_000003.vtp"));
   tu_sim_free(a);
   tu_sim_free(b);
   fake_port_reset();
@@ -303,7 +294,7 @@ static void test_restart_past_end(void **state) {
   assert_int_equal(isph_run(s, &o, &rs, &err), ISPH_E_INPUT);
   printf("  %s\n", err.message);
   expect_text(err.message, "past time.end");
-  assert_null(file("p", "series.csv")); /* refused before anything was written */
+  assert_null(fake_port_file_in("p", "series.csv")); /* refused before anything was written */
   s->prm.t_end = (isph_real)s->t;
   assert_int_equal(isph_run(s, &o, &rs, &err), ISPH_OK);
   expect_text(fake_port_log_text(), "at the run's end already");
@@ -364,7 +355,7 @@ static void check_landing(const char *path, const char *every, const char *t1, c
          (unsigned long long)isph_state_fingerprint(b));
   assert_int_equal(c->step, b->step);
   assert_true(isph_state_fingerprint(c) == isph_state_fingerprint(b));
-  assert_true(same_file(file("a", "series.csv"), file("b", "series.csv")));
+  assert_true(fake_file_same(fake_port_file_in("a", "series.csv"), fake_port_file_in("b", "series.csv")));
   tu_sim_free(a);
   tu_sim_free(b);
   tu_sim_free(c);
@@ -389,7 +380,7 @@ static void test_landing_lock_exchange(void **state) {
  * 31 characters, into words[]; the rows read. The column is found by its
  * name in the header. */
 static int series_words(const char *dir, char words[][32], int max) {
-  char *t = text_of(file(dir, "series.csv")), *line = t, *end;
+  char *t = text_of(fake_port_file_in(dir, "series.csv")), *line = t, *end;
   int col = -1, rows = 0, k;
   end = strchr(line, '\n');
   assert_non_null(end);

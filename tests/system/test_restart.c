@@ -53,15 +53,6 @@ static isph_status run(isph_sim *s, const isph_run_options *o, isph_error *err) 
   return st;
 }
 
-static const fake_file *file(const char *dir, const char *name) {
-  char full[FAKE_NAME_MAX];
-  snprintf(full, sizeof full, "%s/%s", dir, name);
-  return fake_port_file(full);
-}
-
-static int same_file(const fake_file *a, const fake_file *b) {
-  return a && b && a->len == b->len && memcmp(a->data, b->data, a->len) == 0;
-}
 
 /* Rows of a CSV file (lines after the header). */
 static int rows(const fake_file *f) {
@@ -74,7 +65,7 @@ static int rows(const fake_file *f) {
 /* dir/ and the file column of the last row of dir/frames.csv, without its
  * last `drop` characters. */
 static void last_listed(const char *dir, size_t drop, char *out, size_t n) {
-  const fake_file *f = file(dir, "frames.csv");
+  const fake_file *f = fake_port_file_in(dir, "frames.csv");
   size_t i = f->len - 1, end;
   while (i > 0 && f->data[i - 1] != ',') i--;
   end = f->len - 1; /* the newline */
@@ -119,13 +110,13 @@ static void check_split(const char *path, int n, int k) {
   /* the final frames and the whole series are the same bytes */
   last_frame_bin("a", fa, sizeof fa);
   last_frame_bin("b", fb, sizeof fb);
-  assert_true(same_file(fake_port_file(fa), fake_port_file(fb)));
-  assert_true(same_file(file("a", "series.csv"), file("b", "series.csv")));
-  assert_int_equal(rows(file("b", "series.csv")), n);
+  assert_true(fake_file_same(fake_port_file(fa), fake_port_file(fb)));
+  assert_true(fake_file_same(fake_port_file_in("a", "series.csv"), fake_port_file_in("b", "series.csv")));
+  assert_int_equal(rows(fake_port_file_in("b", "series.csv")), n);
   /* the index goes on: b lists a's frames plus the one where it stopped */
-  assert_int_equal(rows(file("b", "frames.csv")), rows(file("a", "frames.csv")) + 1);
-  assert_true(fake_port_file_has(file("b", "frames.pvd"), "</VTKFile>"));
-  assert_int_equal(rs.next_frame, rows(file("b", "frames.csv")));
+  assert_int_equal(rows(fake_port_file_in("b", "frames.csv")), rows(fake_port_file_in("a", "frames.csv")) + 1);
+  assert_true(fake_port_file_has(fake_port_file_in("b", "frames.pvd"), "</VTKFile>"));
+  assert_int_equal(rs.next_frame, rows(fake_port_file_in("b", "frames.csv")));
   tu_free(backup);
   tu_sim_free(a);
   tu_sim_free(b);
@@ -169,7 +160,7 @@ static void test_index_names_written_files(void **state) {
     char name[FAKE_NAME_MAX];
     fake_port_reset();
     assert_int_equal(run(s, &o, &err), ISPH_OK);
-    assert_non_null(file("idx", "frames.csv"));
+    assert_non_null(fake_port_file_in("idx", "frames.csv"));
     last_listed("idx", 0, name, sizeof name);
     printf("  formats %d: frames.csv lists %s\n", formats[k], name);
     assert_non_null(fake_port_file(name));
@@ -195,7 +186,7 @@ static void test_restart_over_longer_run(void **state) {
   assert_int_equal(isph_state_read(c, "e/frame_000001.bin", &err), ISPH_OK);
   {
     /* a crash cut the last row of d/series.csv: "1,2,3" without a newline */
-    const fake_file *f = file("d", "series.csv");
+    const fake_file *f = fake_port_file_in("d", "series.csv");
     unsigned char *copy = malloc(f->len + 5);
     memcpy(copy, f->data, f->len);
     memcpy(copy + f->len, "1,2,3", 5);
@@ -212,9 +203,9 @@ static void test_restart_over_longer_run(void **state) {
   assert_string_equal(rs.frame_file[1], "frame_000001.bin"); /* the index names the files written */
   assert_string_equal(rs.frame_file[2], "frame_000002.bin");
   assert_true(rs.frame_t[1] == b->t);
-  series = file("d", "series.csv");
+  series = fake_port_file_in("d", "series.csv");
   assert_int_equal(rows(series), 20); /* 1..8 copied, 9..20 new, the cut row gone */
-  assert_non_null(file("d", "series.csv.prev"));
+  assert_non_null(fake_port_file_in("d", "series.csv.prev"));
   tu_sim_free(a);
   tu_sim_free(b);
   tu_sim_free(c);
@@ -405,11 +396,11 @@ static void test_atomic_frames(void **state) {
     total = 0;
     for (i = 0; i < 2; i++) {
       snprintf(name, sizeof name, "frame_%06d.bin", i);
-      assert_non_null(file("f", name));
+      assert_non_null(fake_port_file_in("f", name));
     }
-    total = (long)(file("f", "series.csv")->len + 2 * (file("f", "frame_000000.bin")->len +
-                                                       file("f", "frame_000000.vtp")->len +
-                                                       file("f", "frame_000000.csv")->len));
+    total = (long)(fake_port_file_in("f", "series.csv")->len + 2 * (fake_port_file_in("f", "frame_000000.bin")->len +
+                                                       fake_port_file_in("f", "frame_000000.vtp")->len +
+                                                       fake_port_file_in("f", "frame_000000.csv")->len));
   }
   for (k = 1; k < 40; k++) {
     isph_sim *t = load("cases/poiseuille.case", 4);
@@ -422,18 +413,18 @@ static void test_atomic_frames(void **state) {
     st = isph_run(t, &o, &rs, &err);
     assert_int_equal(st, ISPH_E_IO);
     assert_non_null(strstr(err.message, "f/")); /* names the file */
-    bin = file("f", "frame_000001.bin");
+    bin = fake_port_file_in("f", "frame_000001.bin");
     if (bin) assert_int_equal(bin->len, isph_state_bytes(t));
-    bin = file("f", "frame_000000.bin");
+    bin = fake_port_file_in("f", "frame_000000.bin");
     if (bin) assert_int_equal(bin->len, isph_state_bytes(t));
-    pvd = file("f", "frames.pvd");
+    pvd = fake_port_file_in("f", "frames.pvd");
     if (pvd) {
       char *text = malloc(pvd->len + 1);
       memcpy(text, pvd->data, pvd->len);
       text[pvd->len] = '\0';
       assert_non_null(strstr(text, "</VTKFile>"));
-      if (strstr(text, "frame_000001.vtp")) assert_non_null(file("f", "frame_000001.vtp"));
-      assert_non_null(file("f", "frame_000000.vtp"));
+      if (strstr(text, "frame_000001.vtp")) assert_non_null(fake_port_file_in("f", "frame_000001.vtp"));
+      assert_non_null(fake_port_file_in("f", "frame_000000.vtp"));
       free(text);
       checked++;
     }
