@@ -6,6 +6,8 @@
 #   make bench      benchmarks (never part of make test)
 #   make compare    the pressure-gradient operators compared (tests/compare.mk)
 #   make FLOAT=1    single-precision build (ISPH_REAL_FLOAT=1)
+#   make THREADS=1  OpenMP build (OMP_NUM_THREADS threads; the same bits as
+#                   the serial build with any count: src/par.h)
 #   make PORT=posix platform folder under port/ (posix, bare)
 #   make install PREFIX=/usr/local DESTDIR=
 #   make embed-check  the embedding example built against the installed library
@@ -19,6 +21,7 @@ endif
 AR ?= ar
 PORT ?= posix
 FLOAT ?= 0
+THREADS ?= 0
 OPT ?= -O2
 BUILD ?= build
 PREFIX ?= /usr/local
@@ -39,7 +42,12 @@ endif
 CPPFLAGS += -Iinclude -Iport -DISPH_REAL_FLOAT=$(FLOAT)
 PRIVATE_CPPFLAGS = -Isrc
 CFLAGS ?= $(OPT)
-ALL_CFLAGS = $(WARN) $(FPFLAGS) $(CFLAGS) $(EXTRA_CFLAGS)
+# THREADS=1: the parallel loops of src/par.h on OpenMP (compile and link);
+# without it the build is plain C99 and those loops run serially.
+ifeq ($(THREADS),1)
+OMPFLAGS = -fopenmp
+endif
+ALL_CFLAGS = $(WARN) $(FPFLAGS) $(OMPFLAGS) $(CFLAGS) $(EXTRA_CFLAGS)
 LDLIBS += -lm
 
 CORE_SRC = $(sort $(wildcard src/*.c))

@@ -6,8 +6,10 @@
  *   x_j+1 = x_j + alpha_j p_j,   r_j+1 = r_j - alpha_j A p_j,   z_j+1 = M^-1 r_j+1
  *   beta_j = (r_j+1, z_j+1) / (r_j, z_j),   p_j+1 = z_j+1 + beta_j p_j
  * Stops when the recurrence residual satisfies ||r_j|| <= tolerance ||b||.
- * Every sum runs in index order with one accumulator, so the iterates are the
- * same bits on every compiler and target (with -ffp-contract=off).
+ * Every dot product is summed in fixed chunks of ISPH_SUM_CHUNK rows, each
+ * in index order with one accumulator, the chunks' sums then in chunk order
+ * (src/par.h), so the iterates are the same bits on every compiler and
+ * target (with -ffp-contract=off) and with any number of threads.
  *
  * SSOR (Saad §10.2; Axelsson & Barker 1984), A = L + D + U, L = U^T strictly
  * lower: M = (D + wL) D^-1 (D + wU) / (w (2 - w)), symmetric positive definite
@@ -24,6 +26,8 @@
  * grow with N (compact PPE of the dam break: 10-11 per step from 4k to 94k
  * particles, SSOR's 50-144; tests/measured/speed.md). */
 #include "cg.h"
+
+#include "par.h"
 
 #define CG_KEY "the largest system's column count (ISPH_MAX_PARTICLES bounds it)"
 
@@ -66,11 +70,30 @@ static int first_bad(const isph_real *v, int n) {
   return -1;
 }
 
-static isph_real dot(const isph_real *restrict a, const isph_real *restrict b, int n) {
+/* The vectors and the step of one pass over the unknowns (a chunk of it per
+ * call: the chunk functions below, summed by isph_par_sum). */
+typedef struct pass {
+  const isph_real *b, *q, *inv;
+  isph_real *x, *r, *z, *p;
+  isph_real alpha;
+} pass;
+
+/* part[0] = (b, b) over the chunk. */
+static void dot_chunk(void *ctx, int begin, int end, double *part) {
+  const pass *c = (const pass *)ctx;
+  const isph_real *restrict b = c->b;
   isph_real s = 0;
   int i;
-  for (i = 0; i < n; i++) s += a[i] * b[i];
-  return s;
+  for (i = begin; i < end; i++) s += b[i] * b[i];
+  part[0] = s;
+}
+
+static isph_real dot_self(const isph_real *b, int n) {
+  pass c;
+  double sum;
+  c.b = b;
+  isph_par_sum(n, 1, dot_chunk, &c, &sum);
+  return (isph_real)sum;
 }
 
 static isph_status check_args(const isph_csr *A, const isph_cg_work *w, const isph_cg_options *opt,
@@ -144,28 +167,41 @@ static void ssor(const isph_csr *A, isph_real w, const isph_real *restrict inv, 
   for (i = 0; i < n; i++) z[i] *= scale;
 }
 
-/* SSOR's or the AMG cycle's z = M^-1 r and p = z (when p is given); returns (r, z). */
-static isph_real ssor_step(const isph_csr *A, isph_cg_work *w, const isph_cg_options *opt, isph_real *p) {
+/* part[0] = (r, z) over the chunk, and p = z there when p is given. */
+static void rz_chunk(void *ctx, int begin, int end, double *part) {
+  const pass *c = (const pass *)ctx;
+  const isph_real *restrict r = c->r, *restrict z = c->z;
+  isph_real *restrict p = c->p;
   isph_real rz = 0;
   int i;
-  if (opt->amg) isph_amg_apply(opt->amg, w->r, w->z);
-  else ssor(A, opt->ssor_omega, w->inv_diag, w->r, w->z);
-  for (i = 0; i < A->n; i++) {
-    rz += w->r[i] * w->z[i];
-    if (p) p[i] = w->z[i];
+  for (i = begin; i < end; i++) {
+    rz += r[i] * z[i];
+    if (p) p[i] = z[i];
   }
-  return rz;
+  part[0] = rz;
 }
 
-/* With q = A x0: r0 = b - q, z0 = p0 = M^-1 r0, p zero on the columns past n;
- * returns (r0, z0) and sets *rr_out = (r0, r0). */
-static isph_real start(const isph_csr *A, const isph_real *restrict b, isph_cg_work *w,
-                       const isph_cg_options *opt, isph_real *rr_out) {
-  isph_real *restrict r = w->r, *restrict z = w->z, *restrict p = w->p;
-  const isph_real *restrict q = w->q, *restrict inv = w->inv_diag;
+/* SSOR's or the AMG cycle's z = M^-1 r and p = z (when p is given); returns (r, z). */
+static isph_real ssor_step(const isph_csr *A, isph_cg_work *w, const isph_cg_options *opt, isph_real *p) {
+  pass c;
+  double rz;
+  if (opt->amg) isph_amg_apply(opt->amg, w->r, w->z);
+  else ssor(A, opt->ssor_omega, w->inv_diag, w->r, w->z);
+  c.r = w->r;
+  c.z = w->z;
+  c.p = p;
+  isph_par_sum(A->n, 1, rz_chunk, &c, &rz);
+  return (isph_real)rz;
+}
+
+/* r = b - q, z = p = inv r over the chunk; part = (r, z), (r, r). */
+static void start_chunk(void *ctx, int begin, int end, double *part) {
+  const pass *c = (const pass *)ctx;
+  const isph_real *restrict b = c->b, *restrict q = c->q, *restrict inv = c->inv;
+  isph_real *restrict r = c->r, *restrict z = c->z, *restrict p = c->p;
   isph_real rz = 0, rr = 0;
   int i;
-  for (i = 0; i < A->n; i++) {
+  for (i = begin; i < end; i++) {
     const isph_real ri = b[i] - q[i], zi = inv[i] * ri;
     r[i] = ri;
     z[i] = zi;
@@ -173,31 +209,55 @@ static isph_real start(const isph_csr *A, const isph_real *restrict b, isph_cg_w
     rz += ri * zi;
     rr += ri * ri;
   }
-  for (i = A->n; i < A->ncols; i++) p[i] = 0;
-  *rr_out = rr;
-  return opt->ssor_omega > 0 || opt->amg ? ssor_step(A, w, opt, p) : rz;
+  part[0] = rz;
+  part[1] = rr;
 }
 
-/* x += alpha p, r -= alpha q, z = M^-1 r (Jacobi in the same pass); returns
- * (r, z) and sets *rr_out = (r, r). */
-static isph_real advance(const isph_csr *A, isph_real alpha, isph_real *restrict x, isph_cg_work *w,
-                         const isph_cg_options *opt, isph_real *rr_out) {
-  const int n = A->n;
-  isph_real *restrict r = w->r, *restrict z = w->z;
-  const isph_real *restrict p = w->p, *restrict q = w->q, *restrict inv = w->inv_diag;
+/* With q = A x0: r0 = b - q, z0 = p0 = M^-1 r0, p zero on the columns past n;
+ * returns (r0, z0) and sets *rr_out = (r0, r0). */
+static isph_real start(const isph_csr *A, const isph_real *b, isph_cg_work *w, const isph_cg_options *opt,
+                       isph_real *rr_out) {
+  pass c;
+  double sum[2];
+  int i;
+  c.b = b;
+  c.q = w->q;
+  c.inv = w->inv_diag;
+  c.r = w->r;
+  c.z = w->z;
+  c.p = w->p;
+  isph_par_sum(A->n, 2, start_chunk, &c, sum);
+  for (i = A->n; i < A->ncols; i++) w->p[i] = 0;
+  *rr_out = (isph_real)sum[1];
+  return opt->ssor_omega > 0 || opt->amg ? ssor_step(A, w, opt, w->p) : (isph_real)sum[0];
+}
+
+/* x += alpha p, r -= alpha q over the chunk; part[0] = (r, r). */
+static void update_chunk(void *ctx, int begin, int end, double *part) {
+  const pass *c = (const pass *)ctx;
+  const isph_real *restrict p = c->p, *restrict q = c->q;
+  isph_real *restrict x = c->x, *restrict r = c->r;
+  const isph_real alpha = c->alpha;
+  isph_real rr = 0;
+  int i;
+  for (i = begin; i < end; i++) {
+    const isph_real ri = r[i] - alpha * q[i];
+    x[i] += alpha * p[i];
+    r[i] = ri;
+    rr += ri * ri;
+  }
+  part[0] = rr;
+}
+
+/* The same and z = inv r (Jacobi); part = (r, z), (r, r). */
+static void jacobi_chunk(void *ctx, int begin, int end, double *part) {
+  const pass *c = (const pass *)ctx;
+  const isph_real *restrict p = c->p, *restrict q = c->q, *restrict inv = c->inv;
+  isph_real *restrict x = c->x, *restrict r = c->r, *restrict z = c->z;
+  const isph_real alpha = c->alpha;
   isph_real rz = 0, rr = 0;
   int i;
-  if (opt->ssor_omega > 0 || opt->amg) { /* z from the sweeps or the cycle, after the whole r */
-    for (i = 0; i < n; i++) {
-      const isph_real ri = r[i] - alpha * q[i];
-      x[i] += alpha * p[i];
-      r[i] = ri;
-      rr += ri * ri;
-    }
-    *rr_out = rr;
-    return ssor_step(A, w, opt, NULL);
-  }
-  for (i = 0; i < n; i++) {
+  for (i = begin; i < end; i++) {
     const isph_real ri = r[i] - alpha * q[i], zi = inv[i] * ri;
     x[i] += alpha * p[i];
     r[i] = ri;
@@ -205,8 +265,31 @@ static isph_real advance(const isph_csr *A, isph_real alpha, isph_real *restrict
     rz += ri * zi;
     rr += ri * ri;
   }
-  *rr_out = rr;
-  return rz;
+  part[0] = rz;
+  part[1] = rr;
+}
+
+/* x += alpha p, r -= alpha q, z = M^-1 r (Jacobi in the same pass); returns
+ * (r, z) and sets *rr_out = (r, r). */
+static isph_real advance(const isph_csr *A, isph_real alpha, isph_real *x, isph_cg_work *w,
+                         const isph_cg_options *opt, isph_real *rr_out) {
+  pass c;
+  double sum[2];
+  c.p = w->p;
+  c.q = w->q;
+  c.inv = w->inv_diag;
+  c.x = x;
+  c.r = w->r;
+  c.z = w->z;
+  c.alpha = alpha;
+  if (opt->ssor_omega > 0 || opt->amg) { /* z from the sweeps or the cycle, after the whole r */
+    isph_par_sum(A->n, 1, update_chunk, &c, sum);
+    *rr_out = (isph_real)sum[0];
+    return ssor_step(A, w, opt, NULL);
+  }
+  isph_par_sum(A->n, 2, jacobi_chunk, &c, sum);
+  *rr_out = (isph_real)sum[1];
+  return (isph_real)sum[0];
 }
 
 /* p = z + beta p on the n unknowns (p stays 0 past n). */
@@ -214,6 +297,7 @@ static void direction(int n, isph_real beta, isph_cg_work *w) {
   isph_real *restrict p = w->p;
   const isph_real *restrict z = w->z;
   int i;
+  ISPH_PARALLEL_FOR(n)
   for (i = 0; i < n; i++) p[i] = z[i] + beta * p[i];
 }
 
@@ -239,7 +323,7 @@ static isph_status prepare(const isph_csr *A, const isph_real *b, const isph_rea
                            isph_error *err) {
   isph_status st;
   int bad;
-  *bb = dot(b, b, A->n);
+  *bb = dot_self(b, A->n);
   if (!isph_finite(*bb)) {
     bad = first_bad(b, A->n);
     if (bad >= 0)

@@ -22,9 +22,8 @@ typedef struct isph_csr {
 /* y[0..n) = A x, x having ncols entries; each row summed in column-list order
  * (a fixed order, so the result is reproducible bit for bit). */
 void isph_csr_spmv(const isph_csr *A, const isph_real *x, isph_real *y);
-/* The same y, and returns x[0..n) . y[0..n) summed in index order: CG's p.Ap
- * in the same pass (saves re-reading both vectors; same bits as spmv followed
- * by a separate dot product). */
+/* The same y, and returns x[0..n) . y[0..n) summed in fixed chunks of rows
+ * (par.h): CG's p.Ap in the same pass (saves re-reading both vectors). */
 isph_real isph_csr_spmv_dot(const isph_csr *A, const isph_real *x, isph_real *y);
 /* d[0..n) = diagonal of A; 0 where a row has no diagonal entry. */
 void isph_csr_diagonal(const isph_csr *A, isph_real *d);

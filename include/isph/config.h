@@ -119,6 +119,26 @@
 #define ISPH_ALIGN 8
 #endif
 
+/* ---- threads (make THREADS=1 builds with OpenMP; src/par.h) ------------- */
+/* Rows per chunk of a sum over particles or matrix rows: each chunk is
+ * summed from 0 in index order and the chunks' sums are then added in chunk
+ * order, in the serial build as on any number of threads, so every thread
+ * count gives the serial build's bits. Changing it changes the bits of those
+ * sums (CG's dot products) and with them the golden fingerprints. */
+#ifndef ISPH_SUM_CHUNK
+#define ISPH_SUM_CHUNK 512
+#endif
+/* Chunks one parallel region of a threaded build sums at a time (a stack
+ * array of this many partial sums; no bits depend on it). */
+#ifndef ISPH_SUM_ROUND
+#define ISPH_SUM_ROUND 64
+#endif
+/* Fewest rows a loop needs to run on the threads (shorter loops run on one:
+ * starting the threads costs microseconds; no bits depend on it). */
+#ifndef ISPH_THREAD_MIN_ROWS
+#define ISPH_THREAD_MIN_ROWS 2048
+#endif
+
 /* ---- models compiled in (a scene pays at run time only for what it uses;
  *      these switches remove the code as well, for the smallest targets) ---- */
 #ifndef ISPH_WITH_MULTIFLUID
@@ -165,6 +185,9 @@
 #endif
 #if ISPH_AMG_MAX_LEVELS < 1 || ISPH_AMG_MAX_LEVELS > 10 || ISPH_AMG_COARSEST < 1 || ISPH_AMG_PLAN_RATIO < 2
 #error "ISPH_AMG_MAX_LEVELS in [1, 10] (src/amg.c names ten levels), ISPH_AMG_COARSEST >= 1 and ISPH_AMG_PLAN_RATIO >= 2 are required"
+#endif
+#if ISPH_SUM_CHUNK < 1 || ISPH_SUM_ROUND < 1 || ISPH_SUM_CHUNK * ISPH_SUM_ROUND > 1000000000 || ISPH_THREAD_MIN_ROWS < 0
+#error "ISPH_SUM_CHUNK >= 1, ISPH_SUM_ROUND >= 1 (their product at most 1e9, an int) and ISPH_THREAD_MIN_ROWS >= 0 are required"
 #endif
 #if ISPH_PNG_MAX_SIDE < 16 || ISPH_PNG_MAX_SIDE > 16384 || ISPH_WRITER_BUF < 256
 #error "ISPH_PNG_MAX_SIDE in [16, 16384] and ISPH_WRITER_BUF >= 256 are required"

@@ -37,12 +37,16 @@
  * solved to the same tolerance in fewer iterations (over these 20 steps 6.6 /
  * 8.1 CG iterations per step against SSOR's 32.4 / 22.4; float 3.0 / 5.5
  * against 14.7 / 17.4), other bits. The dam break's exact projection has its
- * own Jacobi CG (projection.c): the same bits. */
+ * own Jacobi CG (projection.c): the same bits;
+ * the still tank with CG's dot products summed in chunks of ISPH_SUM_CHUNK =
+ * 512 rows (src/par.h: the same bits on any number of threads): its 3200 rows
+ * are 7 chunks (double: 6.6 iterations per step as before; float 3.05), the
+ * Poiseuille channel's 200 one, so its bits stay, as do the dam break's. */
 #if ISPH_REAL_FLOAT
-static const uint64_t golden[REGRESS_NCASES] = {UINT64_C(0x18809b3a5420d2b0), UINT64_C(0x00c29819deca79aa),
+static const uint64_t golden[REGRESS_NCASES] = {UINT64_C(0x0a47ef70e12a4d81), UINT64_C(0x00c29819deca79aa),
                                                 UINT64_C(0xc285467e46e5e1d6)};
 #else
-static const uint64_t golden[REGRESS_NCASES] = {UINT64_C(0xecc25263d8e7bb4d), UINT64_C(0xa7b49d3ed907f33d),
+static const uint64_t golden[REGRESS_NCASES] = {UINT64_C(0xffb22d4f16d72deb), UINT64_C(0xa7b49d3ed907f33d),
                                                 UINT64_C(0x46a9a93e69b44f10)};
 #endif
 

@@ -3,7 +3,7 @@
  * the golden values in tests/test_hash.c. No CMocka, so a cross build runs
  * it under an emulator with nothing else installed.
  *
- *   build/tests/fingerprint   ->   cg_poisson64 9ee9f35dded264db   (double build)
+ *   build/tests/fingerprint   ->   cg_poisson64 7d1042292aec2024   (double build)
  *
  * Exit status 0, or 1 when a problem's solve failed (its line is still
  * printed, with the status). */

@@ -70,12 +70,14 @@ static void test_ints_and_u64_little_endian(void **state) {
  * (pb_cg_poisson64: b = A u, x0 = 0, PB_REG_TOL), measured once on x86-64
  * with gcc 12 -O2 -ffp-contract=off; -O0, clang and aarch64 must give the
  * same bits. A change here means the solver's arithmetic changed: if that is
- * intended, record the new value and say why in the commit. */
+ * intended, record the new value and say why in the commit. Changed with the
+ * dot products summed in chunks of ISPH_SUM_CHUNK rows (src/par.h): the same
+ * iteration counts, other bits. */
 #if ISPH_REAL_FLOAT
-#define GOLDEN_CG_POISSON64 UINT64_C(0x8d4398d73633516b)
+#define GOLDEN_CG_POISSON64 UINT64_C(0x4a5b92237eece379)
 #define GOLDEN_ITERATIONS 83
 #else
-#define GOLDEN_CG_POISSON64 UINT64_C(0x9ee9f35dded264db)
+#define GOLDEN_CG_POISSON64 UINT64_C(0x7d1042292aec2024)
 #define GOLDEN_ITERATIONS 121
 #endif
 
