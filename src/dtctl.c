@@ -29,6 +29,7 @@
 
 #include <stdarg.h>
 
+#include "par.h"
 #include "port.h"
 
 /* The landing point is reached in equal steps when fewer than this many of
@@ -123,30 +124,75 @@ static isph_real flow_start(const isph_sim *s) {
   return dt;
 }
 
-/* The smallest limit, which one it is, and the fluid's largest speed (as
- * the CFL limit sees it) and acceleration (at least |g + f|), into s->dtl;
- * the flow's own step into s->dt_flow. */
-static isph_real smallest_limit(isph_sim *s) {
-  isph_real dt = shared_limit(s, &s->dtl.limit), umax2 = 0, amax2 = gravity2(&s->prm), u2, a2, pr;
-  isph_real flow_dt = flow_start(s);
-  int i;
-  for (i = 0; i < s->n_fluid; i++) {
+/* The running minima and maxima of smallest_limit, and the start every
+ * chunk of particles takes them from. */
+typedef struct limits {
+  const isph_sim *s;
+  isph_real dt, flow_dt, umax2, amax2; /* the smallest limit, the flow's, max |u|^2, max |a|^2 */
+  int kind;                            /* the smallest limit's ISPH_DT_LIMIT_* */
+  isph_real start[4];                  /* dt, flow_dt, umax2, amax2 before the particles */
+} limits;
+
+/* The chunk's limits from the start's, in particle order: part = dt, its
+ * kind (-1: the start's), the flow's step, max |u|^2, max |a|^2 (par.h). */
+static void limit_chunk(void *ctx, int begin, int end, double *part) {
+  const limits *l = (const limits *)ctx;
+  const isph_sim *s = l->s;
+  isph_real dt = l->start[0], flow_dt = l->start[1], umax2 = l->start[2], amax2 = l->start[3], u2, a2, pr;
+  int i, which = -1;
+  for (i = begin; i < end; i++) {
     int kind;
     isph_real flow, lim = particle_limit(s, i, &flow, &kind);
     if (flow < flow_dt) flow_dt = flow;
     if (lim < dt) {
       dt = lim;
-      s->dtl.limit = kind;
+      which = kind;
     }
     terms(s, i, &u2, &a2, &pr);
     if (u2 > umax2) umax2 = u2;
     if (s->step > 0 && a2 > amax2) amax2 = a2;
   }
-  s->dt_flow = flow_dt;
-  s->dtl.value = dt;
-  s->dtl.speed = isph_sqrt(umax2);
-  s->dtl.accel = isph_sqrt(amax2);
-  return dt;
+  part[0] = dt;
+  part[1] = which;
+  part[2] = flow_dt;
+  part[3] = umax2;
+  part[4] = amax2;
+}
+
+/* The chunks in particle order: the first smallest limit keeps its kind, as
+ * in one pass over the particles (min and max are exact in any order). */
+static void limit_join(void *ctx, const double *part) {
+  limits *l = (limits *)ctx;
+  if ((isph_real)part[0] < l->dt) {
+    l->dt = (isph_real)part[0];
+    l->kind = (int)part[1];
+  }
+  if ((isph_real)part[2] < l->flow_dt) l->flow_dt = (isph_real)part[2];
+  if ((isph_real)part[3] > l->umax2) l->umax2 = (isph_real)part[3];
+  if ((isph_real)part[4] > l->amax2) l->amax2 = (isph_real)part[4];
+}
+
+/* The smallest limit, which one it is, and the fluid's largest speed (as
+ * the CFL limit sees it) and acceleration (at least |g + f|), into s->dtl;
+ * the flow's own step into s->dt_flow. */
+static isph_real smallest_limit(isph_sim *s) {
+  limits l;
+  l.s = s;
+  l.dt = shared_limit(s, &l.kind);
+  l.flow_dt = flow_start(s);
+  l.umax2 = 0;
+  l.amax2 = gravity2(&s->prm);
+  l.start[0] = l.dt;
+  l.start[1] = l.flow_dt;
+  l.start[2] = l.umax2;
+  l.start[3] = l.amax2;
+  isph_par_fold(s->n_fluid, 5, limit_chunk, limit_join, &l);
+  s->dtl.limit = l.kind;
+  s->dt_flow = l.flow_dt;
+  s->dtl.value = l.dt;
+  s->dtl.speed = isph_sqrt(l.umax2);
+  s->dtl.accel = isph_sqrt(l.amax2);
+  return l.dt;
 }
 
 isph_status isph_dt_next(isph_sim *s, isph_real *dt_out, double *land, isph_error *err) {

@@ -21,6 +21,7 @@
  * the walls of each particle, taken here, carry every wall term of the PPE
  * (ppe.c) and of the pressure gradient (pgrad.c): H_i, G_i and S_i (sim.h).
  * Walls add no unknowns and no matrix entries. */
+#include "par.h"
 #include "physics.h"
 
 /* Laplacian factor F_ij = c (r_ij . grad_i W_ij) / (r_ij^2 + eps^2) with
@@ -317,11 +318,14 @@ static void virtual_sums(isph_sim *s, int i) {
 void isph_pairs_update(isph_sim *s) {
   isph_real h = s->kern.h, eps2 = EPS2_FACTOR * h * h, rmax2 = s->kern.support * s->kern.support;
   int i, ns = 0;
+  ISPH_PARALLEL_FOR_COUNT(s->n_fluid, ns)
   for (i = 0; i < s->n_fluid; i++) {
     row(s, i, eps2, rmax2);
     ns += s->surface[i];
   }
-  if (s->fsv) /* after every row: the surface normal needs the neighbours' div r */
+  if (s->fsv) { /* after every row: the surface normal needs the neighbours' div r */
+    ISPH_PARALLEL_FOR(s->n_fluid)
     for (i = 0; i < s->n_fluid; i++) virtual_sums(s, i);
+  }
   s->stats.n_surface = ns;
 }

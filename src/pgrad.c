@@ -22,6 +22,7 @@
  *
  * Then u^{n+1} = u* - dt (grad P)_i / rho_i and x^{n+1} = x^n + dt u^{n+1}
  * (semi-implicit Euler: the position moves with the divergence-free velocity). */
+#include "par.h"
 #include "physics.h"
 #include "porous.h"
 
@@ -330,15 +331,18 @@ void isph_pgrad_correct_and_move(isph_sim *s, isph_real dt) {
       s->gpy[i] = -s->rho[i] * s->ay[i];
     }
   }
-  for (i = 0; i < nf && s->prm.projection != ISPH_PROJ_EXACT; i++) {
-    grad fluid;
-    grad a = corrector_accel(s, i, dt, &fluid);
-    s->ax[i] = a.x;
-    s->ay[i] = a.y;
-    /* grad P for the walls' ghosts of the next step: the fluid's own estimate
-     * only, so that a ghost gradient never feeds back on itself */
-    s->gpx[i] = s->rho[i] * fluid.x;
-    s->gpy[i] = s->rho[i] * fluid.y;
+  if (s->prm.projection != ISPH_PROJ_EXACT) {
+    ISPH_PARALLEL_FOR(nf)
+    for (i = 0; i < nf; i++) { /* row i reads its own gpx, gpy (pairs.c: the walls' ghosts) */
+      grad fluid;
+      grad a = corrector_accel(s, i, dt, &fluid);
+      s->ax[i] = a.x;
+      s->ay[i] = a.y;
+      /* grad P for the walls' ghosts of the next step: the fluid's own estimate
+       * only, so that a ghost gradient never feeds back on itself */
+      s->gpx[i] = s->rho[i] * fluid.x;
+      s->gpy[i] = s->rho[i] * fluid.y;
+    }
   }
   for (i = 0; i < nf; i++) {
     isph_real un = s->us[i] + dt * s->ax[i], vn = s->vs[i] + dt * s->ay[i], x0 = s->x[i], y0 = s->y[i];

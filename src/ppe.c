@@ -41,6 +41,7 @@
  * allows (dtctl.c: dt_flow >= dt): with tau = dt it grew without bound as a
  * high viscosity shrank dt (interior_row). A fluid particle with fewer than
  * solver.min_fluid_neighbours fluid neighbours is a drop: its row is P = 0. */
+#include "par.h"
 #include "physics.h"
 #include "porous.h"
 
@@ -179,6 +180,7 @@ isph_status isph_ppe_solve(isph_sim *s, isph_real dt, isph_error *err) {
   isph_cg_result res;
   isph_status st;
   int i, nf = s->n_fluid;
+  ISPH_PARALLEL_FOR(nf)
   for (i = 0; i < nf; i++) {
     if (s->prm.free_surface == ISPH_FS_EXPLICIT && s->surface[i]) dirichlet_row(s, i);
     else interior_row(s, i, dt);

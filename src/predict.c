@@ -14,6 +14,7 @@
  * - d_w with n_i the wall normal seen from i (-S_i/|S_i|, pairs.c). The
  * Shepard-averaged wall velocity of Adami et al. (2012) put the no-slip about
  * 0.2 dx inside the wall: 4.7 % error in plane Poiseuille flow, 20 across. */
+#include "par.h"
 #include "physics.h"
 
 #define BETA_MAX ISPH_R(16.0)
@@ -28,20 +29,30 @@ static isph_real wall_beta(const isph_sim *s, int i, int w, isph_real nx, isph_r
 }
 
 /* The ledger's split of u -> u*: the viscous part alone, u + dt nu lap u
- * (uv, vv), and the forces' part, the rest. */
-static void account(isph_sim *s, int i, isph_real uv, isph_real vv) {
+ * (uv, vv), into part[0], and the forces' part, the rest, into part[1]. */
+static void account(const isph_sim *s, int i, isph_real uv, isph_real vv, double *part) {
   double visc = isph_ledger_ke(s->m[i], s->u[i], s->v[i], uv, vv);
-  s->stats.ledger.viscous += visc;
-  s->stats.ledger.gravity += isph_ledger_ke(s->m[i], s->u[i], s->v[i], s->us[i], s->vs[i]) - visc;
+  part[0] += visc;
+  part[1] += isph_ledger_ke(s->m[i], s->u[i], s->v[i], s->us[i], s->vs[i]) - visc;
 }
 
-void isph_predict(isph_sim *s, isph_real dt) {
+typedef struct predict_ctx {
+  isph_sim *s;
+  isph_real dt;
+} predict_ctx;
+
+/* u* of the fluid rows [begin, end); part = their ledger sums (par.h). */
+static void predict_rows(void *ctx, int begin, int end, double *part) {
+  const predict_ctx *pc = (const predict_ctx *)ctx;
+  isph_sim *s = pc->s;
   const isph_grid *g = &s->grid;
+  const isph_real dt = pc->dt;
   isph_real fx = s->prm.gravity[0] + s->prm.body_force[0];
   isph_real fy = s->prm.gravity[1] + s->prm.body_force[1];
   isph_real nu4 = 4 * s->prm.nu * s->visc_scale;
   int i;
-  for (i = 0; i < s->n_fluid; i++) {
+  part[0] = part[1] = 0;
+  for (i = begin; i < end; i++) {
     isph_real lx = 0, ly = 0, nx, ny, sn = isph_sqrt(s->swx[i] * s->swx[i] + s->swy[i] * s->swy[i]);
     long k;
     nx = sn > 0 ? -s->swx[i] / sn : 0;
@@ -70,7 +81,18 @@ void isph_predict(isph_sim *s, isph_real dt) {
       s->us[i] = s->u[i] + dt * (fx + nu4 * lx);
       s->vs[i] = s->v[i] + dt * (fy + nu4 * ly);
     }
-    account(s, i, s->u[i] + dt * nu4 * lx, s->v[i] + dt * nu4 * ly);
+    account(s, i, s->u[i] + dt * nu4 * lx, s->v[i] + dt * nu4 * ly, part);
   }
+}
+
+void isph_predict(isph_sim *s, isph_real dt) {
+  predict_ctx pc;
+  double ledger[2];
+  int i;
+  pc.s = s;
+  pc.dt = dt;
+  isph_par_sum(s->n_fluid, 2, predict_rows, &pc, ledger);
+  s->stats.ledger.viscous += ledger[0];
+  s->stats.ledger.gravity += ledger[1];
   for (i = s->n_fluid; i < s->n; i++) s->us[i] = s->vs[i] = 0; /* walls at rest */
 }

@@ -32,6 +32,7 @@
  * the result does not depend on the particle order. The shifts are stored in
  * us/vs and the velocity corrections in ax/ay, which are free at this point
  * of the step. */
+#include "par.h"
 #include "physics.h"
 
 #define TENSILE_R ISPH_R(0.2)
@@ -170,15 +171,16 @@ static isph_real energy_factor(const isph_sim *s) {
 
 void isph_shift_apply(isph_sim *s, isph_real dt) {
   isph_real w_dx = isph_kernel_w(&s->kern, s->prm.dx), lambda;
-  int i, nf = s->n_fluid;
+  int i, nf = s->n_fluid, capped_count = 0;
   s->stats.shift_capped = 0;
   if (!s->prm.shifting || (s->prm.shift_coef <= 0 && s->prm.shift_rest <= 0)) return;
+  ISPH_PARALLEL_FOR_COUNT(nf, capped_count)
   for (i = 0; i < nf; i++) {
     shift_sums a = sums(s, i, w_dx);
     isph_real sx, sy;
     int capped = 0;
     displacement(s, i, &a, dt, &sx, &sy, &capped);
-    s->stats.shift_capped += capped;
+    capped_count += capped;
     s->us[i] = sx;
     s->vs[i] = sy;
     if (s->prm.shift_correct_u) {
@@ -191,6 +193,7 @@ void isph_shift_apply(isph_sim *s, isph_real dt) {
       s->rhs[i] = cn < a.cmin ? a.cmin : cn > a.cmax ? a.cmax : cn; /* rhs is free until the PPE */
     }
   }
+  s->stats.shift_capped = capped_count;
   if (s->c) conserve_solute(s);
   if (s->prm.shift_keep_centre) keep_centre(s);
   lambda = s->prm.shift_correct_u && s->prm.shift_energy_bound ? energy_factor(s) : 1;

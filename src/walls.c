@@ -4,6 +4,7 @@
  * fluid out of walls: a fluid particle inside a wall rectangle is put back on
  * its nearest face and its velocity into the wall removed (series.csv
  * wall_clamps; its energy change is the ledger's e_clamp). */
+#include "par.h"
 #include "physics.h"
 
 /* Shepard sums over the fluid neighbours of wall w: sum W_wf (returned),
@@ -31,7 +32,8 @@ static isph_real fluid_sums(const isph_sim *s, int w, isph_real *su, isph_real *
  * term (Adami, Hu & Adams 2012, eq. 22-23), before the predictor. */
 void isph_walls_extrapolate(isph_sim *s) {
   int w;
-  for (w = s->n_fluid; w < s->n; w++) {
+  ISPH_PARALLEL_FOR(s->n - s->n_fluid)
+  for (w = s->n_fluid; w < s->n; w++) { /* wall w reads the fluid's u, v, writes its own */
     isph_real su, sv, sp, sw = fluid_sums(s, w, &su, &sv, &sp);
     s->u[w] = sw > 0 ? -su / sw : 0;
     s->v[w] = sw > 0 ? -sv / sw : 0;
@@ -46,6 +48,7 @@ void isph_walls_extrapolate(isph_sim *s) {
 void isph_walls_pressure(isph_sim *s) {
   int w;
   if (s->prm.projection == ISPH_PROJ_EXACT) return;
+  ISPH_PARALLEL_FOR(s->n - s->n_fluid)
   for (w = s->n_fluid; w < s->n; w++) {
     isph_real su, sv, sp, sw = fluid_sums(s, w, &su, &sv, &sp);
     s->p[w] = sw > 0 ? sp / sw : 0;
