@@ -10,6 +10,10 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 #include "cli.h"
 
 /* The whole file, or NULL with errno set (a folder is EISDIR: fopen takes one). */
@@ -85,8 +89,15 @@ int main(int argc, char **argv) {
   int i, rc;
   for (i = 1; i < argc; i++) {
     if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) return fputs(cli_usage, stdout), 0;
-    if (strcmp(argv[i], "--version") == 0)
+    if (strcmp(argv[i], "--version") == 0) {
+#ifdef _OPENMP /* make THREADS=1 */
+      return printf("isph %s (%s precision, OpenMP: %d threads)\n", ISPH_VERSION, ISPH_REAL_NAME,
+                    omp_get_max_threads()),
+             0;
+#else
       return printf("isph %s (%s precision)\n", ISPH_VERSION, ISPH_REAL_NAME), 0;
+#endif
+    }
     if (strcmp(argv[i], "--print-defaults") == 0)
       return isph_params_write_defaults("/dev/stdout", &err) == ISPH_OK ? 0 : cli_report(&err);
   }
