@@ -12,7 +12,8 @@
  * gauges (level_gaugeN). A column with no number in any row (a column of
  * names, such as a dt_* column naming the binding limit) is left out. With a list (isph plot --y a,b) one figure of those
  * columns. The caller owns the table and the buffers; nothing here
- * allocates. */
+ * allocates. src/seriesplot.c chooses the figures, src/seriesdraw.c draws
+ * them. */
 #ifndef ISPH_SERIESPLOT_H
 #define ISPH_SERIESPLOT_H
 
@@ -84,7 +85,11 @@ isph_status isph_series_figures(const isph_csv_header *h, const char *ylist, int
  * sum, scaled; in t's scratch slot k when derived. NULL when the table
  * lacks the column or there is no scratch. */
 const double *isph_series_values(const isph_series_table *t, const isph_series_panel *p, int k);
-/* The picture size of a figure [px]. */
+/* src into dst (n bytes), cut to fit. */
+void isph_series_copy(char *dst, size_t n, const char *src);
+/* "what [unit]" into dst (n bytes), or what alone when unit is NULL or "". */
+void isph_series_label(char *dst, size_t n, const char *what, const char *unit);
+/* src/seriesdraw.c: the picture size of a figure [px]. */
 void isph_series_size(const isph_series_figure *f, int *width, int *height);
 /* Bytes of the buffer isph_series_png needs (pixels and PNG work memory). */
 size_t isph_series_png_bytes(const isph_series_figure *f);
