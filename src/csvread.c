@@ -128,30 +128,91 @@ int isph_csv_column(const isph_csv_header *h, const char *name) {
   return -1;
 }
 
-isph_status isph_csv_read(const char *name, const int *cols, int ncols, double *out, long rows, long *got,
-                          isph_error *err) {
+/* The data rows of a table, one at a time, each split at its commas. */
+typedef struct table_rows {
+  isph_lines r;
   char text[ISPH_CSV_LINE_MAX];
   char *f[ISPH_CSV_MAX_COLS];
-  isph_csv_header h;
-  isph_lines r;
-  long n;
+  int nf; /* fields of the row */
   isph_status st;
-  *got = 0;
-  st = isph_lines_open(&r, name, err);
-  if (st) return st;
-  st = header(&r, name, text, &h, err);
-  while (!st && *got < rows && (n = isph_lines_next(&r, text, sizeof text)) != -1) {
-    int nf, c;
+} table_rows;
+
+/* Open the table and read past its header. */
+static isph_status rows_open(table_rows *t, const char *name, isph_error *err) {
+  isph_csv_header h;
+  t->st = isph_lines_open(&t->r, name, err);
+  if (!t->st) t->st = header(&t->r, name, t->text, &h, err);
+  return t->st;
+}
+
+/* The next data row into t->f: 1, or 0 at the end or for a line too long
+ * (t->st says which). */
+static int rows_next(table_rows *t, const char *name, isph_error *err) {
+  long n;
+  while (!t->st && (n = isph_lines_next(&t->r, t->text, sizeof t->text)) != -1) {
     if (n == -2) {
-      st = isph_error_at(err, ISPH_E_INPUT, name, (int)r.line, "line longer than ISPH_CSV_LINE_MAX=%d bytes", ISPH_CSV_LINE_MAX);
-      break;
+      t->st = isph_error_at(err, ISPH_E_INPUT, name, (int)t->r.line, "line longer than ISPH_CSV_LINE_MAX=%d bytes",
+                            ISPH_CSV_LINE_MAX);
+      return 0;
     }
-    if (n == 0 || text[0] == '#') continue;
-    nf = isph_csv_split(text, f, ISPH_CSV_MAX_COLS);
+    if (n == 0 || t->text[0] == '#') continue;
+    t->nf = isph_csv_split(t->text, t->f, ISPH_CSV_MAX_COLS);
+    return 1;
+  }
+  return 0;
+}
+
+static isph_status rows_close(table_rows *t) {
+  isph_lines_close(&t->r);
+  return t->st;
+}
+
+isph_status isph_csv_read(const char *name, const int *cols, int ncols, double *out, long rows, long *got,
+                          isph_error *err) {
+  table_rows t;
+  *got = 0;
+  if (rows_open(&t, name, err)) return rows_close(&t);
+  while (*got < rows && rows_next(&t, name, err)) {
+    int c;
     for (c = 0; c < ncols; c++)
-      out[(size_t)c * (size_t)rows + (size_t)*got] = cols[c] >= 0 && cols[c] < nf ? isph_csv_number(f[cols[c]]) : nan_value();
+      out[(size_t)c * (size_t)rows + (size_t)*got] =
+          cols[c] >= 0 && cols[c] < t.nf ? isph_csv_number(t.f[cols[c]]) : nan_value();
     (*got)++;
   }
-  isph_lines_close(&r);
-  return st;
+  return rows_close(&t);
+}
+
+/* The index of the field's word (up to the first character of cut, spaces
+ * trimmed) in w, added when new; -1 for an empty word or a full list. */
+static int word_index(isph_csv_words *w, const char *field, const char *cut) {
+  size_t n;
+  int k;
+  while (*field == ' ' || *field == '\t') field++;
+  n = cut ? strcspn(field, cut) : strlen(field);
+  while (n > 0 && (field[n - 1] == ' ' || field[n - 1] == '\t')) n--;
+  if (n == 0) return -1;
+  if (n >= ISPH_CSV_NAME_MAX) n = ISPH_CSV_NAME_MAX - 1;
+  for (k = 0; k < w->n; k++)
+    if (strncmp(w->word[k], field, n) == 0 && w->word[k][n] == '\0') return k;
+  if (w->n == ISPH_CSV_MAX_WORDS) {
+    w->more = 1;
+    return -1;
+  }
+  memcpy(w->word[w->n], field, n);
+  w->word[w->n][n] = '\0';
+  return w->n++;
+}
+
+isph_status isph_csv_read_words(const char *name, int col, const char *cut, isph_csv_words *w, double *code,
+                                long rows, long *got, isph_error *err) {
+  table_rows t;
+  *got = 0;
+  memset(w, 0, sizeof *w);
+  if (rows_open(&t, name, err)) return rows_close(&t);
+  while (*got < rows && rows_next(&t, name, err)) {
+    int k = col >= 0 && col < t.nf ? word_index(w, t.f[col], cut) : -1;
+    code[*got] = k >= 0 ? (double)k : nan_value();
+    (*got)++;
+  }
+  return rows_close(&t);
 }

@@ -2,8 +2,9 @@
  * and the reference data of cases/ref (lines starting with '#' are comments,
  * the first other line names the columns, then one row of numbers per line).
  * A scan counts the rows so the caller can size the arrays; a read fills
- * them. Fields that are empty or not numbers read as NaN. Nothing here
- * allocates. */
+ * them. Fields that are empty or not numbers read as NaN; a column of
+ * words (series.csv's dt_limit) reads as the index of each row's word in a
+ * list of the words met. Nothing here allocates. */
 #ifndef ISPH_CSVREAD_H
 #define ISPH_CSVREAD_H
 
@@ -14,7 +15,8 @@
 
 #define ISPH_CSV_LINE_MAX 4096 /* bytes of a line, newline included */
 #define ISPH_CSV_MAX_COLS 64   /* columns of a table */
-#define ISPH_CSV_NAME_MAX 48   /* bytes of a column name, NUL included */
+#define ISPH_CSV_NAME_MAX 48   /* bytes of a column name or a word, NUL included */
+#define ISPH_CSV_MAX_WORDS 16  /* distinct words of a column of words */
 
 typedef struct isph_lines {
   isph_source src;
@@ -54,5 +56,21 @@ int isph_csv_column(const isph_csv_header *h, const char *name);
  * values at out + c * rows); *got receives the rows read. */
 isph_status isph_csv_read(const char *name, const int *cols, int ncols, double *out, long rows, long *got,
                           isph_error *err);
+
+/* The distinct words of a column, in the order they first appear. */
+typedef struct isph_csv_words {
+  int n;
+  int more; /* 1: the column has more than ISPH_CSV_MAX_WORDS distinct words */
+  char word[ISPH_CSV_MAX_WORDS][ISPH_CSV_NAME_MAX];
+} isph_csv_words;
+
+/* Column col of the first `rows` rows as words: each field up to the first
+ * character of cut (NULL: the whole field; "+" makes "courant+landing" read
+ * as "courant"), spaces trimmed, cut to ISPH_CSV_NAME_MAX - 1 bytes. Each
+ * row's index in w into code[row] (NaN for an empty field, a missing one,
+ * or a word beyond the first ISPH_CSV_MAX_WORDS); *got receives the rows
+ * read. */
+isph_status isph_csv_read_words(const char *name, int col, const char *cut, isph_csv_words *w, double *code,
+                                long rows, long *got, isph_error *err);
 
 #endif

@@ -133,9 +133,9 @@ static isph_status make_plan(const isph_plot_request *r, plan *pl, isph_error *e
       fmt(p->ylabel, sizeof p->ylabel, "%s x %g", p->ncols == 1 ? pl->h.names[p->cols[0]] : "value", r->yscale);
     if (r->title) fmt(p->title, sizeof p->title, "%s", r->title);
   }
-  /* the table, the scratch columns, the references, the PNG buffer */
+  /* the table, the scratch columns, the limit of each step, the references, the PNG buffer */
   pl->table_bytes = round8(sizeof(double) * (size_t)(pl->h.rows > 0 ? pl->h.rows : 1) *
-                           (size_t)(pl->h.ncols + ISPH_SERIES_SCRATCH));
+                           (size_t)(pl->h.ncols + ISPH_SERIES_SCRATCH + 1));
   pl->total = 8 + pl->table_bytes;
   for (k = 0; k < r->nrefs; k++) pl->total += pl->ref_bytes[k];
   for (k = 0; k < pl->nfigs; k++)
@@ -177,11 +177,36 @@ static isph_status write_one(const isph_plot_request *r, const isph_series_figur
   return st;
 }
 
+static void gaps(double *v, long from, long to) {
+  long i;
+  for (i = from; i < to; i++) v[i] = strtod("nan", NULL);
+}
+
+/* The words of the table's dt_limit column (the limit that bound each step,
+ * "+landing" cut off) into words, each row's index into code (rows of the
+ * table): the table's limits, when it has the column. */
+static isph_status read_limits(const plan *pl, isph_series_table *t, isph_csv_words *words, double *code,
+                               isph_error *err) {
+  int c = isph_csv_column(&pl->h, "dt_limit");
+  long got;
+  isph_status st;
+  t->limits = NULL;
+  t->limit_code = NULL;
+  if (c < 0) return ISPH_OK;
+  st = isph_csv_read_words(pl->table, c, "+", words, code, pl->h.rows, &got, err);
+  if (st) return st;
+  gaps(code, got, pl->h.rows);
+  t->limits = words;
+  t->limit_code = code;
+  return ISPH_OK;
+}
+
 isph_status isph_plots_write(const isph_plot_request *r, void *buf, size_t bytes, int *nfiles, isph_error *err) {
   plan pl;
   char caption[80], xname[ISPH_CSV_NAME_MAX + 32];
   isph_series_ref refs[ISPH_PLOT_MAX_REFS];
   isph_series_table t;
+  isph_csv_words limits;
   isph_series_plot sp;
   unsigned char *p;
   int cols[ISPH_CSV_MAX_COLS], k, n = 0;
@@ -201,10 +226,11 @@ isph_status isph_plots_write(const isph_plot_request *r, void *buf, size_t bytes
   t.scratch = (double *)(void *)p + (size_t)pl.h.ncols * (size_t)(pl.h.rows > 0 ? pl.h.rows : 1);
   st = isph_csv_read(pl.table, cols, pl.h.ncols, (double *)(void *)p, pl.h.rows, &got, err);
   if (st) return st;
-  for (k = 0; k < pl.h.ncols; k++) { /* rows gone since the scan (none, unless the file was replaced): gaps */
-    long i;
-    for (i = got; i < pl.h.rows; i++) ((double *)(void *)p)[(size_t)k * (size_t)pl.h.rows + (size_t)i] = strtod("nan", NULL);
-  }
+  for (k = 0; k < pl.h.ncols; k++) /* rows gone since the scan (none, unless the file was replaced): gaps */
+    gaps((double *)(void *)p + (size_t)k * (size_t)pl.h.rows, got, pl.h.rows);
+  st = read_limits(&pl, &t, &limits, t.scratch + (size_t)ISPH_SERIES_SCRATCH * (size_t)(pl.h.rows > 0 ? pl.h.rows : 1),
+                   err);
+  if (st) return st;
   p += pl.table_bytes;
   for (k = 0; !st && k < r->nrefs; k++) {
     ref_spec *f = &pl.refs[k];

@@ -365,6 +365,12 @@ static void column_add(column *c, pen *p, int i, double X, double Y) {
   c->idx[3] = i, c->x[3] = X, c->y[3] = Y;
 }
 
+/* Point i of a series can be placed on the axes, and (a dot series) is one of those selected. */
+static int dot_usable(const axis *ax, const axis *ay, const isph_plot_series *ser, int i) {
+  if (!usable(ax, ser->x[i]) || !usable(ay, ser->y[i])) return 0;
+  return ser->style != ISPH_PLOT_DOTS || !ser->select || ser->select[i] == ser->selected;
+}
+
 static double clampd(double v, double a, double b) { return v < a ? a : v > b ? b : v; }
 
 static void draw_series(isph_plot_surface *s, const isph_plot_panel *p, const axis *ax, const axis *ay,
@@ -372,14 +378,18 @@ static void draw_series(isph_plot_surface *s, const isph_plot_panel *p, const ax
   double x0 = p->x + ML, y0 = p->y + MT, pw = p->w - ML - MR, ph = p->h - MT - MB;
   int i;
   if (ser->style == ISPH_PLOT_DOTS) {
-    double r = ser->width > 0 ? ser->width : 3;
+    double r = ser->width > 0 ? ser->width : 3, last = 0;
+    int any = 0;
     for (i = 0; i < ser->n; i++) {
       double X, Y;
-      if (!usable(ax, ser->x[i]) || !usable(ay, ser->y[i])) continue;
+      if (!dot_usable(ax, ay, ser, i)) continue;
       X = coord(ax, ser->x[i]);
       Y = coord(ay, ser->y[i]);
       if (X < x0 - 1 || X > x0 + pw + 1 || Y < y0 - 1 || Y > y0 + ph + 1) continue;
+      if (any && ser->gap > 0 && X >= last && X < last + ser->gap) continue;
       isph_plot_dot(s, X, Y, ser->ring && ser->ring[i] ? r + 2 : r, ser->colour, ser->ring && ser->ring[i]);
+      last = X;
+      any = 1;
     }
   } else {
     pen pn;
@@ -428,7 +438,7 @@ static long hidden(const isph_plot_panel *p, const axis *ax, const axis *ay, dou
     for (i = 0; i < p->series[k].n; i++) {
       const isph_plot_series *s = &p->series[k];
       double X, Y;
-      if (!usable(ax, s->x[i]) || !usable(ay, s->y[i])) continue;
+      if (!dot_usable(ax, ay, s, i)) continue;
       X = coord(ax, s->x[i]);
       Y = coord(ay, s->y[i]);
       n += X >= bx - 6 && X <= bx + bw + 6 && Y >= by - 6 && Y <= by + bh + 6; /* a dot's radius around it */

@@ -26,6 +26,9 @@ typedef struct isph_plot_series {
   int style;         /* ISPH_PLOT_* */
   double width;      /* line width or dot radius [px], 0: the default (1.5 / 3) */
   const int *ring;   /* DOTS: ring[i] != 0 draws point i larger with a black ring, or NULL */
+  const double *select; /* DOTS: only the points i with select[i] == selected are drawn (NULL: all) */
+  double selected;
+  double gap;        /* DOTS: a point less than gap px right of the last one drawn is left out (0: none) */
 } isph_plot_series;
 
 typedef struct isph_plot_axis {

@@ -109,48 +109,91 @@ static int log_axis(const isph_series_panel *p, const isph_series_table *t) {
   return any && hi >= 1000 * lo;
 }
 
+/* The panel's table columns and derived ones as lines into ser: their count. */
+static int column_lines(const isph_series_table *t, const isph_series_panel *sp, const double *x,
+                        isph_plot_series *ser) {
+  int k, n = 0;
+  for (k = 0; k < sp->ncols; k++) {
+    int c = sp->cols[k];
+    if (sp->running && c >= 0 && all_zero(t, c)) continue; /* a ledger entry of a model not in the scene */
+    if (c >= 0 && no_number(t, c)) continue;
+    memset(&ser[n], 0, sizeof ser[n]);
+    ser[n].name = c == ISPH_SERIES_SUM      ? "kinetic + potential"
+                  : c == ISPH_SERIES_CHANGE ? "change of kinetic + potential"
+                                            : t->h->names[c];
+    ser[n].x = x;
+    ser[n].y = isph_series_values(t, sp, k);
+    ser[n].n = (int)t->rows;
+    ser[n].colour = derived(c) ? 0x000000UL : isph_plot_colour(n);
+    ser[n].style = derived(c) ? ISPH_PLOT_DASHED : ISPH_PLOT_LINE;
+    if (ser[n].y && x) n++;
+  }
+  return n;
+}
+
+/* The markers of the limit that bound each step, on the curve of the
+ * panel's first column, into ser (after the n0 lines, whose colours they
+ * follow): one dot series per limit word, named "limit: WORD" (names holds
+ * the text), at most one dot per ISPH_SERIES_LIMIT_GAP pixels each. Their
+ * count. */
+static int limit_marks(const isph_series_table *t, const isph_series_panel *sp, const double *x, int n0,
+                       isph_plot_series *ser, char (*names)[ISPH_CSV_NAME_MAX + 8]) {
+  const double *y = sp->ncols > 0 ? isph_series_values(t, sp, 0) : NULL;
+  int g;
+  if (!sp->limits || !t->limits || !t->limit_code || !x || !y) return 0;
+  for (g = 0; g < t->limits->n; g++) {
+    isph_series_copy(names[g], sizeof names[g], "limit: ");
+    isph_series_copy(names[g] + 7, sizeof names[g] - 7, t->limits->word[g]);
+    memset(&ser[g], 0, sizeof ser[g]);
+    ser[g].name = names[g];
+    ser[g].x = x;
+    ser[g].y = y;
+    ser[g].n = (int)t->rows;
+    ser[g].colour = isph_plot_colour(n0 + g);
+    ser[g].style = ISPH_PLOT_DOTS;
+    ser[g].width = 2.5;
+    ser[g].select = t->limit_code;
+    ser[g].selected = g;
+    ser[g].gap = ISPH_SERIES_LIMIT_GAP;
+  }
+  return t->limits->n;
+}
+
+/* The reference curves as dots into ser: their count. */
+static int reference_dots(const isph_series_plot *pl, const isph_series_panel *sp, isph_plot_series *ser) {
+  int k;
+  for (k = 0; k < pl->nrefs; k++) {
+    memset(&ser[k], 0, sizeof ser[k]);
+    ser[k].name = pl->refs[k].label;
+    ser[k].x = pl->refs[k].x;
+    ser[k].y = pl->refs[k].y;
+    ser[k].n = (int)pl->refs[k].n;
+    ser[k].colour = k == 0 ? 0x000000UL : isph_plot_colour(sp->ncols + k);
+    ser[k].style = ISPH_PLOT_DOTS;
+    ser[k].width = 3.5;
+  }
+  return pl->nrefs;
+}
+
 static void draw(isph_plot_surface *s, const isph_series_figure *f, const isph_series_plot *pl) {
   const isph_series_table *t = pl->table;
   const double *x = column(t, pl->xcol, 0, pl->xscale, ISPH_SERIES_MAX_Y);
-  char xlabel[80], title[2][128];
-  int k, q;
+  char xlabel[80], title[2][128], limit_names[ISPH_CSV_MAX_WORDS][ISPH_CSV_NAME_MAX + 8];
+  int q;
   if (pl->xlabel) isph_series_copy(xlabel, sizeof xlabel, pl->xlabel);
   else isph_series_label(xlabel, sizeof xlabel, t->h->names[pl->xcol], isph_series_unit(t->h->names[pl->xcol]));
   for (q = 0; q < f->npanels; q++) {
     const isph_series_panel *sp = &f->panel[q];
-    isph_plot_series ser[ISPH_SERIES_MAX_Y + ISPH_SERIES_MAX_REFS];
+    isph_plot_series ser[ISPH_SERIES_MAX_Y + ISPH_CSV_MAX_WORDS + ISPH_SERIES_MAX_REFS];
     isph_plot_panel p;
-    int n = 0;
+    int n;
     memset(&p, 0, sizeof p);
     title[q][0] = '\0';
     if (pl->caption) isph_series_copy(title[q], sizeof title[q], pl->caption);
     isph_series_copy(title[q] + strlen(title[q]), sizeof title[q] - strlen(title[q]), sp->title);
-    for (k = 0; k < sp->ncols; k++) {
-      int c = sp->cols[k];
-      if (sp->running && c >= 0 && all_zero(t, c)) continue; /* a ledger entry of a model not in the scene */
-      if (c >= 0 && no_number(t, c)) continue;
-      memset(&ser[n], 0, sizeof ser[n]);
-      ser[n].name = c == ISPH_SERIES_SUM      ? "kinetic + potential"
-                    : c == ISPH_SERIES_CHANGE ? "change of kinetic + potential"
-                                              : t->h->names[c];
-      ser[n].x = x;
-      ser[n].y = isph_series_values(t, sp, k);
-      ser[n].n = (int)t->rows;
-      ser[n].colour = derived(c) ? 0x000000UL : isph_plot_colour(n);
-      ser[n].style = derived(c) ? ISPH_PLOT_DASHED : ISPH_PLOT_LINE;
-      if (ser[n].y && x) n++;
-    }
-    for (k = 0; q == 0 && f->refs && k < pl->nrefs; k++) {
-      memset(&ser[n], 0, sizeof ser[n]);
-      ser[n].name = pl->refs[k].label;
-      ser[n].x = pl->refs[k].x;
-      ser[n].y = pl->refs[k].y;
-      ser[n].n = (int)pl->refs[k].n;
-      ser[n].colour = k == 0 ? 0x000000UL : isph_plot_colour(sp->ncols + k);
-      ser[n].style = ISPH_PLOT_DOTS;
-      ser[n].width = 3.5;
-      n++;
-    }
+    n = column_lines(t, sp, x, ser);
+    n += limit_marks(t, sp, x, n, ser + n, limit_names);
+    if (q == 0 && f->refs) n += reference_dots(pl, sp, ser + n);
     p.x = 0;
     p.y = (double)(q * PANEL_H);
     p.w = FIG_W;

@@ -121,7 +121,9 @@ static void standard(const isph_csv_header *h, int nrefs, isph_series_figure *fi
   }
   if ((c = isph_csv_column(h, "dt")) >= 0) {
     f = add_figure(figs, n, "plot_dt");
-    isph_series_copy(f->panel[0].title, sizeof f->panel[0].title, "time step");
+    f->panel[0].limits = isph_csv_column(h, "dt_limit") >= 0;
+    isph_series_copy(f->panel[0].title, sizeof f->panel[0].title,
+                     f->panel[0].limits ? "time step, marked by the limit that bound it" : "time step");
     isph_series_label(f->panel[0].ylabel, sizeof f->panel[0].ylabel, "dt", "s");
     add_col(&f->panel[0], c);
     add_matching(&f->panel[0], h, "dt_", 0);

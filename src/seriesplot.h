@@ -8,10 +8,12 @@
  * summed from the start, the entries that stay 0 left out, against the
  * change of kinetic + potential since the start: include/isph/ledger.h), the
  * CG solver (iterations; relative residual on a log axis), the time step (dt
- * and any dt_* column), the pressure probes (p_probeN) and the water-level
- * gauges (level_gaugeN). A column with no number in any row (a column of
- * names, such as a dt_* column naming the binding limit) is left out. With a list (isph plot --y a,b) one figure of those
- * columns. The caller owns the table and the buffers; nothing here
+ * and any dt_* column, with a marker on the dt curve coloured by the limit
+ * that bound the step, from series.csv's dt_limit column, and a legend entry
+ * per limit), the pressure probes (p_probeN) and the water-level gauges
+ * (level_gaugeN). A column with no number in any row (a column of names,
+ * such as dt_limit) is not drawn as a line. With a list (isph plot --y a,b)
+ * one figure of those columns. The caller owns the table and the buffers; nothing here
  * allocates. src/seriesplot.c chooses the figures, src/seriesdraw.c draws
  * them. */
 #ifndef ISPH_SERIESPLOT_H
@@ -29,6 +31,7 @@
  * since the start: E - E0, E0 the first row's E less that row's e_* entries
  * (the state before the first step) */
 #define ISPH_SERIES_CHANGE (-3)
+#define ISPH_SERIES_LIMIT_GAP 6 /* px: the least distance along t between two markers of one limit */
 
 typedef struct isph_series_panel {
   char title[80];
@@ -38,6 +41,7 @@ typedef struct isph_series_panel {
   int logy; /* 1 log, 0 linear, -1 log when the values are positive and span 3 decades or more */
   int running; /* 1: each column drawn as its running sum from the first row (the ledger's per-step entries) */
   double yscale; /* the columns are drawn times this (0: 1) */
+  int limits;    /* 1: markers on the first column's curve, one colour per word of the table's limits */
 } isph_series_panel;
 
 typedef struct isph_series_figure {
@@ -53,6 +57,10 @@ typedef struct isph_series_table {
   long rows;
   double *scratch;    /* ISPH_SERIES_SCRATCH x rows doubles for derived columns (kinetic + potential, running
                        * sums), or NULL: none drawn */
+  const isph_csv_words *limits; /* the words of the dt_limit column ("courant" for "courant+landing": the
+                                 * limit, whether or not the step was shortened to land on an output time),
+                                 * or NULL: no markers */
+  const double *limit_code;     /* rows: each row's index in limits (NaN: none), or NULL */
 } isph_series_table;
 
 typedef struct isph_series_ref {

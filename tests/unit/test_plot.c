@@ -6,7 +6,8 @@
  * the reference dots; a PNG plot that decodes (Python's zlib) with the
  * series' colour on its line; long series thinned to a small file; the
  * logarithm the log axes use; the public request, with a column scaled to
- * a reference's units. */
+ * a reference's units; the time step marked by the limit that bound it
+ * (series.csv's dt_limit column of words). */
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
@@ -81,6 +82,20 @@ static void test_csv(void **state) {
   assert_true(isnan(out[6]));               /* "oops" */
   assert_true(isnan(out[8]) && isnan(out[9])); /* "x", and a missing field */
   assert_true(out[10] == 3 && out[11] == 5);
+  { /* a column of words: "+landing" cut, spaces trimmed, an empty field and a missing one NaN */
+    isph_csv_words w;
+    double code[6];
+    put("w.csv", "t,dt_limit\n1,courant+landing\n2, viscous \n3,\n4,courant\n5\n6,viscous+landing\n");
+    assert_int_equal(isph_csv_read_words("w.csv", 1, "+", &w, code, 6, &got, &err), ISPH_OK);
+    assert_int_equal(got, 6);
+    assert_int_equal(w.n, 2);
+    assert_string_equal(w.word[0], "courant");
+    assert_string_equal(w.word[1], "viscous");
+    assert_true(code[0] == 0 && code[1] == 1 && isnan(code[2]) && code[3] == 0 && isnan(code[4]) && code[5] == 1);
+    assert_int_equal(isph_csv_read_words("w.csv", 1, NULL, &w, code, 6, &got, &err), ISPH_OK);
+    assert_int_equal(w.n, 4); /* whole fields: courant+landing, viscous, courant, viscous+landing */
+    assert_false(w.more);
+  }
   put("bad.csv", "# only comments\n");
   assert_int_equal(isph_csv_scan("bad.csv", &h, &err), ISPH_E_INPUT);
   printf("  %s:%d: %s\n", err.file, err.line, err.message);
@@ -264,6 +279,7 @@ static void test_ledger(void **state) {
     d[1 * ROWS + i] = 0.25 * e;                    /* KE */
     d[2 * ROWS + i] = 0.75 * e;                    /* PE */
   }
+  memset(&t, 0, sizeof t);
   t.h = &h;
   t.data = d;
   t.rows = ROWS;
@@ -426,10 +442,125 @@ static void test_request(void **state) {
   fake_port_reset();
 }
 
+/* The circles of the SVG filled with colour c: their count; those whose
+ * centre ("cx,cy") is a point of the first polyline (the dt curve) in *on. */
+static int circles_of(const char *svg, isph_colour c, int *on) {
+  char fill[32], at[64];
+  const char *p = svg, *line = strstr(svg, "<polyline"), *end = line ? strstr(line, "/>") : NULL;
+  int n = 0;
+  snprintf(fill, sizeof fill, "fill=\"#%06lx\"", (unsigned long)c);
+  *on = 0;
+  while ((p = strstr(p, "<circle")) != NULL) {
+    const char *close = strstr(p, "/>");
+    double cx, cy;
+    assert_non_null(close);
+    if (sscanf(p, "<circle cx=\"%lf\" cy=\"%lf\"", &cx, &cy) == 2 && strstr(p, fill) && strstr(p, fill) < close) {
+      const char *q;
+      n++;
+      snprintf(at, sizeof at, "%.1f,%.1f", cx, cy);
+      for (q = line; q && (q = strstr(q, at)) != NULL && q < end; q++)
+        if ((q[-1] == ' ' || q[-1] == '"') && (q[strlen(at)] == ' ' || q[strlen(at)] == '"')) {
+          (*on)++;
+          break;
+        }
+    }
+    p = close;
+  }
+  return n;
+}
+
+/* The time-step figure marks the limit that bound each step (series.csv's
+ * dt_limit; "+landing", the step shortened to land on an output time, is
+ * the same limit): one legend entry per limit present, named, and a dot of
+ * the limit's colour on the dt curve at each step it bound (20 steps, 32 px
+ * apart: none thinned), in the SVG that parses as XML and in the PNG; a
+ * long series keeps one dot per ISPH_SERIES_LIMIT_GAP pixels. */
+static void test_limits(void **state) {
+  /* the limits in order of first appearance: pressure_wave rows 1-3, courant the others, viscous every 5th */
+  static const char *word[3] = {"pressure_wave", "courant", "viscous"};
+  const int expect[3] = {3, 13, 4};
+  char *text = malloc(200000), *svg, msg[512];
+  isph_plot_request r;
+  isph_error err;
+  size_t bytes;
+  void *buf;
+  int at, i, k, n, on;
+  (void)state;
+  assert_non_null(text);
+  fake_port_reset();
+  at = snprintf(text, 200000, "t,dt,step,dt_limit,front_x\n");
+  for (i = 1; i <= 20; i++)
+    at += snprintf(text + at, 200000 - at, "%g,%g,%d,%s,%g\n", 0.01 * i, 1e-4 * (1 + i % 4), i,
+                   i <= 3 ? "pressure_wave+landing" : i % 5 == 0 ? "viscous" : i % 2 ? "courant+landing" : "courant",
+                   0.146 + 0.01 * i);
+  put("L/series.csv", text);
+  memset(&r, 0, sizeof r);
+  r.dir = "L";
+  r.svg = r.png = 1;
+  r.quiet = 1;
+  assert_int_equal(isph_plots_bytes(&r, &bytes, &err), ISPH_OK);
+  buf = malloc(bytes);
+  assert_non_null(buf);
+  assert_int_equal(isph_plots_write(&r, buf, bytes, &n, &err), ISPH_OK);
+  svg = text_of("L/plot_dt.svg");
+  assert_non_null(strstr(svg, ">L: time step, marked by the limit that bound it</text>"));
+  for (k = 0; k < 3; k++) {
+    char name[64];
+    snprintf(name, sizeof name, ">limit: %s</text>", word[k]);
+    assert_int_equal(count(svg, name), 1);
+    n = circles_of(svg, isph_plot_colour(1 + k), &on); /* after the dt line's colour 0 */
+    printf("  limit %-13s: %2d dots of its colour, %2d on the dt curve (%d steps)\n", word[k], n, on, expect[k]);
+    assert_int_equal(n, expect[k] + 1); /* a dot a step, and the legend's */
+    assert_int_equal(on, expect[k]);
+  }
+  assert_int_equal(count(svg, ">limit: "), 3);
+  assert_null(strstr(svg, "landing"));
+  assert_null(strstr(svg, ">dt_limit<")); /* the column of names is no line */
+  assert_int_equal(count(svg, "<circle"), 20 + 3);
+  if (ref_have_python()) {
+    const fake_file *png = fake_port_file("L/plot_dt.png");
+    unsigned char *px;
+    size_t len, j;
+    int w, h, frames, seen[3] = {0, 0, 0};
+    assert_int_equal(ref_svg_count(svg, strlen(svg), "circle", msg, sizeof msg), 20 + 3);
+    assert_int_equal(ref_svg_count(svg, strlen(svg), "polyline", msg, sizeof msg), 1);
+    assert_non_null(png);
+    assert_int_equal(ref_png(png->data, png->len, &px, &len, &w, &h, &frames, NULL, 0, msg, sizeof msg), 0);
+    for (j = 0; j < len; j += 3) {
+      unsigned long c = ((unsigned long)px[j] << 16) | ((unsigned long)px[j + 1] << 8) | px[j + 2];
+      for (k = 0; k < 3; k++) seen[k] += c == isph_plot_colour(1 + k);
+    }
+    printf("  PNG: %d, %d, %d pixels of the three limits' colours\n", seen[0], seen[1], seen[2]);
+    for (k = 0; k < 3; k++) assert_true(seen[k] >= 9 * (expect[k] + 1)); /* a disc of radius 2.5 px covers ~20 */
+    free(px);
+  }
+  free(svg);
+  free(buf);
+  /* 3000 steps, all bound by the Courant limit, over the 644-pixel axis: a dot each 6 px or more, not 3000 */
+  at = snprintf(text, 200000, "t,dt,dt_limit\n");
+  for (i = 1; i <= 3000; i++) at += snprintf(text + at, 200000 - at, "%g,1e-4,courant+landing\n", 1e-4 * i);
+  put("M/series.csv", text);
+  r.dir = "M";
+  r.png = 0;
+  assert_int_equal(isph_plots_bytes(&r, &bytes, &err), ISPH_OK);
+  buf = malloc(bytes);
+  assert_non_null(buf);
+  assert_int_equal(isph_plots_write(&r, buf, bytes, &n, &err), ISPH_OK);
+  svg = text_of("M/plot_dt.svg");
+  n = circles_of(svg, isph_plot_colour(1), &on);
+  printf("  3000 steps of one limit: %d dots (%d on the curve), %lu-byte SVG\n", n, on, (unsigned long)strlen(svg));
+  assert_true(n - 1 <= 644 / ISPH_SERIES_LIMIT_GAP + 1 && n - 1 >= 644 / (ISPH_SERIES_LIMIT_GAP + 1));
+  assert_int_equal(count(svg, ">limit: courant</text>"), 1);
+  free(svg);
+  free(buf);
+  free(text);
+  fake_port_reset();
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {cmocka_unit_test(test_log10), cmocka_unit_test(test_csv),
                                      cmocka_unit_test(test_figures), cmocka_unit_test(test_svg_and_png),
                                      cmocka_unit_test(test_ledger), cmocka_unit_test(test_thinning),
-                                     cmocka_unit_test(test_request)};
+                                     cmocka_unit_test(test_request), cmocka_unit_test(test_limits)};
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
