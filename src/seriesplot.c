@@ -78,7 +78,8 @@ static void ledger(const isph_csv_header *h, isph_series_figure *figs, int *n) {
   isph_series_figure *f;
   if (isph_csv_column(h, "kinetic_energy") < 0 || isph_csv_column(h, "potential_energy") < 0) return;
   f = add_figure(figs, n, "plot_ledger");
-  isph_series_copy(f->panel[0].title, sizeof f->panel[0].title, "energy ledger: each sub-step's work, summed from the start");
+  isph_series_copy(f->panel[0].title, sizeof f->panel[0].title,
+                   "energy ledger: each sub-step's work, summed from the start");
   isph_series_label(f->panel[0].ylabel, sizeof f->panel[0].ylabel, "energy", "J/m");
   if (add_matching(&f->panel[0], h, "e_", 0) == 0) {
     (*n)--;
@@ -180,8 +181,10 @@ isph_status isph_series_figures(const isph_csv_header *h, const char *ylist, int
     }
     if (f->panel[0].ncols == 0) return isph_error_set(err, ISPH_E_INPUT, "plot: --y names no column");
     isph_series_copy(f->name, sizeof f->name, stem);
-    isph_series_copy(f->panel[0].title, sizeof f->panel[0].title, f->panel[0].ncols == 1 ? h->names[f->panel[0].cols[0]] : "series");
-    if (f->panel[0].ncols == 1) isph_series_label(f->panel[0].ylabel, sizeof f->panel[0].ylabel, h->names[f->panel[0].cols[0]], unit);
+    isph_series_copy(f->panel[0].title, sizeof f->panel[0].title,
+                     f->panel[0].ncols == 1 ? h->names[f->panel[0].cols[0]] : "series");
+    if (f->panel[0].ncols == 1)
+      isph_series_label(f->panel[0].ylabel, sizeof f->panel[0].ylabel, h->names[f->panel[0].cols[0]], unit);
     else isph_series_label(f->panel[0].ylabel, sizeof f->panel[0].ylabel, "value", same ? unit : "");
     f->panel[0].logy = -1;
     f->refs = nrefs > 0;
