@@ -54,13 +54,13 @@ void isph_frame_size(const isph_params *p, int *width, int *height);
 /* Bytes of a buffer that gives compressed frames: the pixels and the
  * compressor's work memory. */
 size_t isph_frame_bytes(const isph_params *p);
-/* The colours the frame of v uses: output.png_range if set, else the range
+/* src/framecolours.c: the colours the frame of v uses: output.png_range if set, else the range
  * of the fluid's values without the 0.5 % at each end (all of them below 200
  * particles; speed from 0, concentration 0..1); the map from
  * output.png_map (auto: cool-warm for the velocity components and the
  * pressure of a closed box, symmetric about 0; viridis otherwise). */
 void isph_frame_colours_of(const isph_frame_view *v, isph_frame_colours *c);
-/* "pressure p [Pa]", ... for output.png_field. */
+/* src/framecolours.c: "pressure p [Pa]", ... for output.png_field. */
 const char *isph_frame_field_label(int field);
 /* Paint the frame of v into rgb (bytes >= width x height x 3). */
 isph_status isph_frame_render(unsigned char *rgb, size_t bytes, const isph_frame_view *v, isph_error *err);
@@ -68,7 +68,7 @@ isph_status isph_frame_render(unsigned char *rgb, size_t bytes, const isph_frame
  * work memory when bytes allow (isph_frame_bytes). */
 isph_status isph_frame_png(isph_writer *w, const isph_frame_view *v, void *buf, size_t bytes, isph_error *err);
 
-/* The colour of t in [0, 1] (clamped) on the map: 257 steps interpolated
+/* src/framecolours.c: the colour of t in [0, 1] (clamped) on the map: 257 steps interpolated
  * in integers between 9 control points (every 32nd step one of them); viridis (van der Walt & Smith,
  * matplotlib 2015) or cool-warm (Moreland 2009, "Diverging color maps for
  * scientific visualization"). */
@@ -77,5 +77,6 @@ unsigned long isph_frame_map(double t, int diverging);
 #define ISPH_FRAME_WALL 0x6E6E6EUL  /* walls */
 #define ISPH_FRAME_NAN 0xFF00FFUL   /* a value that is not finite */
 #define ISPH_FRAME_INK 0x000000UL   /* axes, text */
+#define ISPH_FRAME_PAPER 0xFFFFFFUL /* the background, the margins */
 
 #endif
