@@ -1,5 +1,7 @@
 /* A strict INI-like case-file reader driven by a table of keys (inih-style:
- * fixed line buffer, the line of the first error reported).
+ * fixed line buffer, the line of the first error reported). src/casefile.c
+ * reads the lines, sections and keys, src/casevalue.c the values (both on
+ * the private src/casectx.h), src/casedefaults.c the defaults.
  *
  * Syntax: `# comment` or `; comment` lines; `[section]` lines set a prefix, so
  * `tolerance = 1e-8` under `[solver]` is the key `solver.tolerance`; `key = value`
