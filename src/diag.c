@@ -11,21 +11,6 @@
  * 0.03 s before the time step collapsed; tests/system/test_extremes.c). */
 #include "physics.h"
 
-/* div(u^{n+1})_i with the pair cache of the step (positions before the move). */
-static isph_real divergence(const isph_sim *s, int i) {
-  const isph_grid *g = &s->grid;
-  isph_real d = 0;
-  long k;
-  for (k = g->row[i]; k < g->row[i + 1]; k++) {
-    int j = g->col[k];
-    isph_real vj;
-    if (j >= s->n_fluid) continue; /* walls as in the PPE (ppe.c) */
-    vj = isph_sim_volume(s, j);
-    d += vj * ((s->u[j] - s->u[i]) * s->pgx[k] + (s->v[j] - s->v[i]) * s->pgy[k]);
-  }
-  return d;
-}
-
 static isph_status bad(const isph_sim *s, int i, const char *field, isph_error *err) {
   return isph_error_set(err, ISPH_E_NUMERIC,
                         "%s of particle %d is not finite at step %ld, t = %.9g s (x = %g, y = %g m)",
@@ -53,7 +38,7 @@ isph_status isph_diag_update(isph_sim *s, isph_error *err) {
     if (!isph_finite(u2)) return bad(s, i, "velocity", err);
     if (!isph_finite(s->p[i])) return bad(s, i, "pressure", err);
     if (!s->surface[i]) { /* divergence is measured where the support is full */
-      isph_real d = isph_fabs(divergence(s, i));
+      isph_real d = isph_fabs(isph_pairs_divergence(s, s->u, s->v, i));
       if (d > maxd) maxd = d;
       sumd += d;
       interior++;

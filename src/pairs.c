@@ -325,3 +325,21 @@ void isph_pairs_update(isph_sim *s) {
     for (i = 0; i < s->n_fluid; i++) virtual_sums(s, i);
   s->stats.n_surface = ns;
 }
+
+/* div(u)_i = sum_j V_j (u_j - u_i) . grad_i W_ij over the fluid neighbours
+ * j of row i (the pair cache of the step). Wall neighbours are left out:
+ * in the PPE the wall enters through its Neumann condition (ppe.c) and the
+ * diagnostic measures what the PPE drives to zero (diag.c). */
+isph_real isph_pairs_divergence(const isph_sim *s, const isph_real *u, const isph_real *v, int i) {
+  const isph_grid *g = &s->grid;
+  isph_real d = 0;
+  long k;
+  for (k = g->row[i]; k < g->row[i + 1]; k++) {
+    int j = g->col[k];
+    isph_real vj;
+    if (j >= s->n_fluid) continue;
+    vj = isph_sim_volume(s, j);
+    d += vj * ((u[j] - u[i]) * s->pgx[k] + (v[j] - v[i]) * s->pgy[k]);
+  }
+  return d;
+}

@@ -19,6 +19,11 @@ void isph_pairs_wall_gradient(const isph_sim *s, int i, isph_real dt, isph_real 
  * (div r < solver.fs_implicit_limit): its virtual part (virtual_sums) and the
  * corrector's completed gradient (pgrad.c) both ask. */
 int isph_pairs_completes(const isph_sim *s, int i);
+/* src/pairs.c: the velocity divergence of the fluid field (u, v) at row i in
+ * difference form, sum_j V_j (u_j - u_i) . grad_i W_ij over the fluid
+ * neighbours (walls left out): div(u*) of the PPE (ppe.c) and div(u^{n+1})
+ * of the diagnostics (diag.c). */
+isph_real isph_pairs_divergence(const isph_sim *s, const isph_real *u, const isph_real *v, int i);
 
 /* src/walls.c: wall velocities for the no-slip viscous term (Adami, Hu &
  * Adams 2012: u_w = 2 u_wall - sum_f u_f W_wf / sum_f W_wf, wall at rest). */

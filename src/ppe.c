@@ -44,20 +44,6 @@
 #include "physics.h"
 #include "porous.h"
 
-static isph_real divergence(const isph_sim *s, int i) {
-  const isph_grid *g = &s->grid;
-  isph_real d = 0;
-  long k;
-  for (k = g->row[i]; k < g->row[i + 1]; k++) {
-    int j = g->col[k];
-    isph_real vj;
-    if (j >= s->n_fluid) continue;
-    vj = isph_sim_volume(s, j);
-    d += vj * ((s->us[j] - s->us[i]) * s->pgx[k] + (s->vs[j] - s->vs[i]) * s->pgy[k]);
-  }
-  return d;
-}
-
 /* Porous scenes: gravity shares the factor eta with the pressure in seed eq.
  * (1b), -(eta/rho) grad P + eta g = -(eta/rho)(grad P - rho g), and the
  * projection works on the reduced gradient grad P - rho g, taken pairwise,
@@ -99,7 +85,7 @@ static void interior_row(isph_sim *s, int i, isph_real dt) {
   const isph_grid *g = &s->grid;
   const int explicit_fs = s->prm.free_surface == ISPH_FS_EXPLICIT;
   const int pinned = s->prm.free_surface == ISPH_FS_NONE; /* column 0 eliminated */
-  isph_real vi = isph_sim_volume(s, i), diag = 0, qx, qy, grav = 0;
+  isph_real vi = isph_sim_volume(s, i), diag = 0, qx, qy, grav = 0, divu;
   int graded = 0; /* porous: the porosity varies over the support */
   int nfl = 0;    /* fluid neighbours in the support */
   long k, kd = g->row[i];
@@ -136,6 +122,7 @@ static void interior_row(isph_sim *s, int i, isph_real dt) {
   }
   s->mat[kd] = diag;
   isph_pairs_wall_gradient(s, i, dt, &qx, &qy);
+  divu = isph_pairs_divergence(s, s->us, s->vs, i); /* div(u*)_i */
   if (ISPH_SIM_POROUS(s)) { /* gravity as above; the wall ghosts carry mu_i q_i (pairs.c); the
                              * volume source moves particles by dt^2 grad P / (rho (1 + dt c)),
                              * eta_i times less than the mobility says */
@@ -143,7 +130,7 @@ static void interior_row(isph_sim *s, int i, isph_real dt) {
     /* with the implicit free surface the virtual neighbours' gravity part,
      * mu_i g . m_i (pairs.c: virtual_gravity), goes to the right as well */
     if (s->fsg) grav += mu * s->fsg[3 * i];
-    s->rhs[i] = vi * (-divergence(s, i) / dt + grav + mu * (qx * s->hwx[i] + qy * s->hwy[i]));
+    s->rhs[i] = vi * (-divu / dt + grav + mu * (qx * s->hwx[i] + qy * s->hwy[i]));
     /* not on a porous interface: there the kernel sum of a well-spaced set is
      * not phi_full (V_j = m_j / (eta_j rho_j) varies over the support), and the
      * source pushed the particles crossing a plug out of Darcy's law (10-20 %) */
@@ -152,7 +139,7 @@ static void interior_row(isph_sim *s, int i, isph_real dt) {
                    (s->phi_full * dt * (s->dt_flow > dt ? s->dt_flow : dt));
     return;
   }
-  s->rhs[i] = vi * (-divergence(s, i) / dt + qx * s->hwx[i] + qy * s->hwy[i]);
+  s->rhs[i] = vi * (-divu / dt + qx * s->hwx[i] + qy * s->hwy[i]);
   /* full support: the volume source gamma (phi - phi0) / (phi0 dt tau), tau the
    * step the flow alone allows (dtctl.c: dt_flow, at least dt). With tau = dt
    * (the old 1/dt^2 form) the source grew without bound as a high viscosity
