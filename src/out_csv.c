@@ -5,42 +5,11 @@
 #include <stddef.h>
 #include <string.h>
 
-/* 1 when s is usable as a header cell: non-empty, no separator, quote, XML
- * metacharacter or control character (the same rule as out_vtk's names). */
-static int good_name(const char *s) {
-  if (!s || !*s) return 0;
-  for (; *s; s++) {
-    unsigned char c = (unsigned char)*s;
-    if (c < 0x20 || c == 0x7f || c == ',' || c == '"' || c == '<' || c == '>' || c == '&')
-      return 0;
-  }
-  return 1;
-}
-
-static isph_status check_name(const char *s, int c, isph_error *err) {
-  if (good_name(s)) return ISPH_OK;
-  return isph_error_set(err, ISPH_E_ARG,
-                        "csv: column %d has name '%s': a name must be non-empty, without ',' '\"' "
-                        "'<' '>' '&' or control characters",
-                        c, s ? s : "(null)");
-}
-
 static isph_status check_cols(int n, const isph_column *cols, int ncols, isph_error *err) {
-  int c;
   if (n < 0 || ncols < 1 || !cols)
     return isph_error_set(err, ISPH_E_ARG, "csv: table of %d rows and %d columns (need n >= 0, "
                           "at least one column)", n, ncols);
-  for (c = 0; c < ncols; c++) {
-    int set = (cols[c].real != NULL) + (cols[c].integer != NULL) + (cols[c].byte != NULL);
-    isph_status s = check_name(cols[c].name, c, err);
-    if (s != ISPH_OK) return s;
-    if (set != 1)
-      return isph_error_set(err, ISPH_E_ARG,
-                            "csv: column '%s' has %d data pointers; exactly one of real, integer, "
-                            "byte must be set",
-                            cols[c].name, set);
-  }
-  return ISPH_OK;
+  return isph_columns_check("csv", cols, ncols, err);
 }
 
 /* Names go as raw bytes: no length limit from the writer's format buffer. */
@@ -82,7 +51,7 @@ isph_status isph_csv_write_header(isph_writer *w, const char *const *names, int 
     return isph_error_set(err, ISPH_E_ARG, "csv: series header with %d names (need at least one)",
                           k);
   for (c = 0; c < k; c++) {
-    isph_status s = check_name(names[c], c, err);
+    isph_status s = isph_column_name_check("csv", names[c], c, err);
     if (s != ISPH_OK) return s;
   }
   for (c = 0; c < k; c++) name_cell(w, names[c], c == 0);
@@ -108,7 +77,7 @@ isph_status isph_csv_write_row_word(isph_writer *w, const double *vals, int k, i
   int c, cells = 0;
   if (k < 0 || (k > 0 && !vals) || at < 0 || at > k)
     return isph_error_set(err, ISPH_E_ARG, "csv: series row with %d values and a word at %d", k, at);
-  if (!good_name(word))
+  if (!isph_column_name_ok(word))
     return isph_error_set(err, ISPH_E_ARG, "csv: the word of a series row must be non-empty, without ',' '\"' "
                           "'<' '>' '&' or control characters");
   for (c = 0; c <= k; c++) {

@@ -161,38 +161,14 @@ static void verts(isph_writer *w, int n) {
 
 /* ---- argument checks ------------------------------------------------------ */
 
-static int good_name(const char *s) {
-  if (!s || !*s) return 0;
-  for (; *s; s++) {
-    unsigned char c = (unsigned char)*s;
-    if (c < 0x20 || c == 0x7f || c == ',' || c == '"' || c == '<' || c == '>' || c == '&')
-      return 0;
-  }
-  return 1;
-}
-
 static isph_status check(int n, const isph_real *x, const isph_real *y, const isph_column *cols,
                          int ncols, isph_error *err) {
-  int c;
   if (n < 0 || ncols < 0 || (n > 0 && (!x || !y)) || (ncols > 0 && !cols))
     return isph_error_set(err, ISPH_E_ARG,
                           "vtk: %d points, %d columns, x %s, y %s, columns %s (need n >= 0, "
                           "ncols >= 0 and the arrays they count)",
                           n, ncols, x ? "set" : "NULL", y ? "set" : "NULL", cols ? "set" : "NULL");
-  for (c = 0; c < ncols; c++) {
-    int set = (cols[c].real != NULL) + (cols[c].integer != NULL) + (cols[c].byte != NULL);
-    if (!good_name(cols[c].name))
-      return isph_error_set(err, ISPH_E_ARG,
-                            "vtk: column %d has name '%s': a name must be non-empty, without ',' "
-                            "'\"' '<' '>' '&' or control characters",
-                            c, cols[c].name ? cols[c].name : "(null)");
-    if (set != 1)
-      return isph_error_set(err, ISPH_E_ARG,
-                            "vtk: column '%s' has %d data pointers; exactly one of real, integer, "
-                            "byte must be set",
-                            cols[c].name, set);
-  }
-  return ISPH_OK;
+  return isph_columns_check("vtk", cols, ncols, err);
 }
 
 /* ---- public ----------------------------------------------------------------- */

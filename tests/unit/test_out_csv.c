@@ -159,14 +159,15 @@ static void test_bad_columns_write_nothing(void **state) {
   cols[1].integer = k; /* two data pointers */
   assert_int_equal(isph_writer_open(&w, "bad.csv", &err), ISPH_OK);
   assert_int_equal(isph_csv_write_table(&w, 2, cols, 2, &err), ISPH_E_ARG);
-  assert_non_null(strstr(err.message, "'b'"));
+  assert_string_equal(err.message, "csv: column 'b' has 2 data pointers; exactly one of real, integer, byte must be set");
   cols[1].real = NULL;
   cols[1].integer = NULL; /* no data pointer */
   assert_int_equal(isph_csv_write_table(&w, 2, cols, 2, &err), ISPH_E_ARG);
   cols[1].integer = k;
   cols[1].name = "b,c"; /* would split the header */
   assert_int_equal(isph_csv_write_table(&w, 2, cols, 2, &err), ISPH_E_ARG);
-  assert_non_null(strstr(err.message, "b,c"));
+  assert_string_equal(err.message, "csv: column 1 has name 'b,c': a name must be non-empty, without ',' '\"' '<' '>' "
+                                   "'&' or control characters");
   cols[1].name = "";
   assert_int_equal(isph_csv_write_table(&w, 2, cols, 2, &err), ISPH_E_ARG);
   assert_int_equal(isph_csv_write_table(&w, -1, cols, 1, &err), ISPH_E_ARG);

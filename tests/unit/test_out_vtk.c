@@ -248,6 +248,8 @@ static void test_polydata_bad_arguments(void **state) {
   col.integer = NULL;
   col.name = "a<b";
   assert_int_equal(isph_vtk_write_polydata(&w, 2, v, v, &col, 1, &err), ISPH_E_ARG);
+  assert_string_equal(err.message, "vtk: column 0 has name 'a<b': a name must be non-empty, without ',' '\"' '<' '>' "
+                                   "'&' or control characters");
   col.name = "a";
   assert_int_equal(isph_vtk_write_polydata(&w, 2, NULL, v, &col, 1, &err), ISPH_E_ARG);
   assert_int_equal(isph_vtk_write_polydata(&w, -1, v, v, &col, 1, &err), ISPH_E_ARG);
