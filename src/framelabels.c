@@ -94,14 +94,25 @@ static void colour_bar(const isph_canvas *cv, const isph_frame_layout *l, const 
   text_up(cv, lx, l->y0 + n / 2, isph_frame_field_label(field), s);
 }
 
+/* The n parts one after the other into line, at most cap bytes (no NUL);
+ * returns the bytes written. */
+static int join(char *line, int cap, const char *const *parts, int n) {
+  int at = 0, k;
+  for (k = 0; k < n; k++) {
+    const char *q = parts[k];
+    while (*q && at < cap) line[at++] = *q++;
+  }
+  return at;
+}
+
 /* "t = 0.250 s   step 504": milliseconds, or finer when the frames are;
  * returns the pixel column after it. */
 static int title(const isph_canvas *cv, const isph_frame_layout *l, const isph_frame_view *v) {
   char line[96], num[ISPH_NUMBER_MAX];
-  int decimals = 3, at = 0, k;
+  int decimals = 3, at;
   double every = (double)v->p->output_every, t = v->t;
   long long N;
-  const char *parts[4];
+  const char *parts[3];
   while (decimals < 6 && every > 0 && every < isph_pow10i(-decimals)) decimals++;
   N = (long long)(t * isph_pow10i(decimals) + 0.5);
   if (!(t >= 0) || t > 1e12) N = 0;
@@ -109,11 +120,7 @@ static int title(const isph_canvas *cv, const isph_frame_layout *l, const isph_f
   parts[0] = "t = ";
   parts[1] = num;
   parts[2] = " s      step ";
-  parts[3] = NULL;
-  for (k = 0; k < 3; k++) {
-    const char *q = parts[k];
-    while (*q && at < (int)sizeof line - 24) line[at++] = *q++;
-  }
+  at = join(line, (int)sizeof line - 24, parts, 3); /* room left for the step's digits */
   {
     char d[24];
     long st = v->step < 0 ? 0 : v->step;
@@ -133,7 +140,6 @@ static int title(const isph_canvas *cv, const isph_frame_layout *l, const isph_f
  * which the colour range may leave out. */
 static void extremes_line(const isph_canvas *cv, const isph_frame_layout *l, const isph_frame_colours *c, int after) {
   char line[64], a[ISPH_NUMBER_MAX], b[ISPH_NUMBER_MAX];
-  int at = 0, k;
   const char *parts[4];
   if (c->count == 0) return;
   isph_number_format(c->min, 3, a);
@@ -142,11 +148,7 @@ static void extremes_line(const isph_canvas *cv, const isph_frame_layout *l, con
   parts[1] = a;
   parts[2] = ", max ";
   parts[3] = b;
-  for (k = 0; k < 4; k++) {
-    const char *q = parts[k];
-    while (*q && at < (int)sizeof line - 1) line[at++] = *q++;
-  }
-  line[at] = '\0';
+  line[join(line, (int)sizeof line - 1, parts, 4)] = '\0';
   if (l->x0 + l->w - isph_font_width(line, l->scale) < after + 12 * l->scale) return; /* no room beside the time */
   text(cv, l->x0 + l->w, 5 * l->scale, line, l->scale, 2);
 }
