@@ -469,6 +469,22 @@ static int circles_of(const char *svg, isph_colour c, int *on) {
   return n;
 }
 
+/* The plots of r->dir written; its plot_dt.svg as text (free it). */
+static char *plot_dt(const isph_plot_request *r) {
+  char name[64];
+  isph_error err;
+  size_t bytes;
+  void *buf;
+  int n;
+  assert_int_equal(isph_plots_bytes(r, &bytes, &err), ISPH_OK);
+  buf = malloc(bytes);
+  assert_non_null(buf);
+  assert_int_equal(isph_plots_write(r, buf, bytes, &n, &err), ISPH_OK);
+  free(buf);
+  snprintf(name, sizeof name, "%s/plot_dt.svg", r->dir);
+  return text_of(name);
+}
+
 /* The time-step figure marks the limit that bound each step (series.csv's
  * dt_limit; "+landing", the step shortened to land on an output time, is
  * the same limit): one legend entry per limit present, named, and a dot of
@@ -481,9 +497,6 @@ static void test_limits(void **state) {
   const int expect[3] = {3, 13, 4};
   char *text = malloc(200000), *svg, msg[512];
   isph_plot_request r;
-  isph_error err;
-  size_t bytes;
-  void *buf;
   int at, i, k, n, on;
   (void)state;
   assert_non_null(text);
@@ -498,11 +511,7 @@ static void test_limits(void **state) {
   r.dir = "L";
   r.svg = r.png = 1;
   r.quiet = 1;
-  assert_int_equal(isph_plots_bytes(&r, &bytes, &err), ISPH_OK);
-  buf = malloc(bytes);
-  assert_non_null(buf);
-  assert_int_equal(isph_plots_write(&r, buf, bytes, &n, &err), ISPH_OK);
-  svg = text_of("L/plot_dt.svg");
+  svg = plot_dt(&r);
   assert_non_null(strstr(svg, ">L: time step, marked by the limit that bound it</text>"));
   for (k = 0; k < 3; k++) {
     char name[64];
@@ -535,24 +544,18 @@ static void test_limits(void **state) {
     free(px);
   }
   free(svg);
-  free(buf);
   /* 3000 steps, all bound by the Courant limit, over the 644-pixel axis: a dot each 6 px or more, not 3000 */
   at = snprintf(text, 200000, "t,dt,dt_limit\n");
   for (i = 1; i <= 3000; i++) at += snprintf(text + at, 200000 - at, "%g,1e-4,courant+landing\n", 1e-4 * i);
   put("M/series.csv", text);
   r.dir = "M";
   r.png = 0;
-  assert_int_equal(isph_plots_bytes(&r, &bytes, &err), ISPH_OK);
-  buf = malloc(bytes);
-  assert_non_null(buf);
-  assert_int_equal(isph_plots_write(&r, buf, bytes, &n, &err), ISPH_OK);
-  svg = text_of("M/plot_dt.svg");
+  svg = plot_dt(&r);
   n = circles_of(svg, isph_plot_colour(1), &on);
   printf("  3000 steps of one limit: %d dots (%d on the curve), %lu-byte SVG\n", n, on, (unsigned long)strlen(svg));
   assert_true(n - 1 <= 644 / ISPH_SERIES_LIMIT_GAP + 1 && n - 1 >= 644 / (ISPH_SERIES_LIMIT_GAP + 1));
   assert_int_equal(count(svg, ">limit: courant</text>"), 1);
   free(svg);
-  free(buf);
   free(text);
   fake_port_reset();
 }
