@@ -11,7 +11,6 @@
 
 #include <string.h>
 
-#include "deflateblock.h"
 #include "out_png.h" /* isph_png_adler32 */
 
 #define WSIZE ISPH_DEFLATE_WSIZE
@@ -26,15 +25,15 @@
 size_t isph_deflate_work_bytes(void) { return 2u * WSIZE + 2u * HSIZE + 2u * WSIZE + 4u * ISPH_DEFLATE_BLOCK + 8u; }
 
 static void literal(isph_deflate *z, unsigned b) {
-  z->sym_ll[z->nsym] = (uint16_t)b;
-  z->sym_dist[z->nsym] = 0;
-  if (++z->nsym == ISPH_DEFLATE_BLOCK) isph_deflate_block(z, 0);
+  z->c.sym_ll[z->c.nsym] = (uint16_t)b;
+  z->c.sym_dist[z->c.nsym] = 0;
+  if (++z->c.nsym == ISPH_DEFLATE_BLOCK) isph_deflate_block(&z->c, 0);
 }
 
 static void match(isph_deflate *z, unsigned len, unsigned dist) {
-  z->sym_ll[z->nsym] = (uint16_t)(256u + len);
-  z->sym_dist[z->nsym] = (uint16_t)dist;
-  if (++z->nsym == ISPH_DEFLATE_BLOCK) isph_deflate_block(z, 0);
+  z->c.sym_ll[z->c.nsym] = (uint16_t)(256u + len);
+  z->c.sym_dist[z->c.nsym] = (uint16_t)dist;
+  if (++z->c.nsym == ISPH_DEFLATE_BLOCK) isph_deflate_block(&z->c, 0);
 }
 
 static unsigned hash3(const unsigned char *p) {
@@ -124,22 +123,22 @@ void isph_deflate_begin(isph_deflate *z, void *work, isph_deflate_out out, void 
   p += (8u - (unsigned)((uintptr_t)p & 7u)) & 7u;
   z->head = (uint16_t *)(void *)p;
   z->prev = z->head + HSIZE;
-  z->sym_ll = z->prev + WSIZE;
-  z->sym_dist = z->sym_ll + ISPH_DEFLATE_BLOCK;
-  z->window = (unsigned char *)(z->sym_dist + ISPH_DEFLATE_BLOCK);
-  z->nsym = 0;
+  z->c.sym_ll = z->prev + WSIZE;
+  z->c.sym_dist = z->c.sym_ll + ISPH_DEFLATE_BLOCK;
+  z->window = (unsigned char *)(z->c.sym_dist + ISPH_DEFLATE_BLOCK);
+  z->c.nsym = 0;
   memset(z->head, 0, 2u * HSIZE);
   memset(z->prev, 0, 2u * WSIZE);
   z->fill = z->pos = 0;
-  z->bits = 0;
-  z->nbits = 0;
+  z->c.bits = 0;
+  z->c.nbits = 0;
   z->adler = 1;
-  z->out = out;
-  z->ctx = ctx;
-  z->olen = 0;
+  z->c.out = out;
+  z->c.ctx = ctx;
+  z->c.olen = 0;
   /* RFC 1950: CMF 0x78 (deflate, 32 KiB window), FLG 0x9C (FLEVEL 2, FCHECK: 0x789C % 31 == 0) */
-  isph_deflate_byte(z, 0x78);
-  isph_deflate_byte(z, 0x9C);
+  isph_deflate_byte(&z->c, 0x78);
+  isph_deflate_byte(&z->c, 0x9C);
 }
 
 void isph_deflate_put(isph_deflate *z, const void *bytes, size_t n) {
@@ -159,12 +158,12 @@ void isph_deflate_put(isph_deflate *z, const void *bytes, size_t n) {
 
 void isph_deflate_end(isph_deflate *z) {
   code_window(z, 0);
-  isph_deflate_block(z, 1);
-  if (z->nbits > 0) isph_deflate_bits(z, 0, 8 - z->nbits);
-  isph_deflate_byte(z, (z->adler >> 24) & 0xFFu);
-  isph_deflate_byte(z, (z->adler >> 16) & 0xFFu);
-  isph_deflate_byte(z, (z->adler >> 8) & 0xFFu);
-  isph_deflate_byte(z, z->adler & 0xFFu);
-  isph_deflate_flush(z);
+  isph_deflate_block(&z->c, 1);
+  if (z->c.nbits > 0) isph_deflate_bits(&z->c, 0, 8 - z->c.nbits);
+  isph_deflate_byte(&z->c, (z->adler >> 24) & 0xFFu);
+  isph_deflate_byte(&z->c, (z->adler >> 16) & 0xFFu);
+  isph_deflate_byte(&z->c, (z->adler >> 8) & 0xFFu);
+  isph_deflate_byte(&z->c, z->adler & 0xFFu);
+  isph_deflate_flush(&z->c);
 }
 

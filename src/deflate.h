@@ -18,28 +18,20 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "deflateblock.h"
+
 #define ISPH_DEFLATE_WSIZE 32768u /* the LZ77 window [bytes] (RFC 1951: at most 32768) */
 #define ISPH_DEFLATE_CHAIN 64     /* hash-chain entries tried per position */
 #define ISPH_DEFLATE_BLOCK 16384u /* symbols (literals and matches) of a block */
-
-typedef void (*isph_deflate_out)(void *ctx, const unsigned char *bytes, size_t n);
 
 typedef struct isph_deflate {
   unsigned char *window; /* 2 WSIZE bytes: the history and the look-ahead */
   uint16_t *head;        /* newest window position of each 3-byte hash, 0 for none */
   uint16_t *prev;        /* the position before it with the same hash, by position mod WSIZE */
-  uint16_t *sym_ll;      /* the block's symbols: a literal byte, or 256 + a match's length */
-  uint16_t *sym_dist;    /* a match's distance (0 for a literal) */
-  unsigned nsym;         /* symbols in the block */
   unsigned fill;         /* bytes in the window */
   unsigned pos;          /* the next byte to code */
-  uint32_t bits;         /* bits not yet output, first at bit 0 */
-  int nbits;
   uint32_t adler;        /* Adler-32 of the input */
-  isph_deflate_out out;
-  void *ctx;
-  unsigned char obuf[256]; /* output collected for the callback */
-  unsigned olen;
+  isph_deflate_coder c;  /* the block's symbols and the bit output (src/deflateblock.h) */
 } isph_deflate;
 
 /* Bytes of work memory a compressor needs (alignment slack included). */

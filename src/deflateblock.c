@@ -24,18 +24,18 @@ static const uint16_t dist_base[30] = {1,   2,   3,   4,   5,   7,    9,    13, 
 static const unsigned char dist_extra[30] = {0, 0, 0, 0, 1, 1, 2, 2,  3,  3,  4,  4,  5,  5,  6,
                                              6, 7, 7, 8, 8, 9, 9, 10, 10, 11, 11, 12, 12, 13, 13};
 
-void isph_deflate_flush(isph_deflate *z) {
+void isph_deflate_flush(isph_deflate_coder *z) {
   if (z->olen) z->out(z->ctx, z->obuf, z->olen);
   z->olen = 0;
 }
 
-void isph_deflate_byte(isph_deflate *z, unsigned b) {
+void isph_deflate_byte(isph_deflate_coder *z, unsigned b) {
   z->obuf[z->olen++] = (unsigned char)b;
   if (z->olen == sizeof z->obuf) isph_deflate_flush(z);
 }
 
 /* n bits of v, least significant first (RFC 1951 section 3.1.1). */
-void isph_deflate_bits(isph_deflate *z, uint32_t v, int n) {
+void isph_deflate_bits(isph_deflate_coder *z, uint32_t v, int n) {
   z->bits |= v << z->nbits;
   z->nbits += n;
   while (z->nbits >= 8) {
@@ -80,12 +80,12 @@ static void fixed_codes(codes *c) {
   memcpy(c->dcode, dc, sizeof c->dcode);
 }
 
-static void send(isph_deflate *z, const uint16_t *code, const unsigned char *len, unsigned sym) {
+static void send(isph_deflate_coder *z, const uint16_t *code, const unsigned char *len, unsigned sym) {
   isph_deflate_bits(z, code[sym], len[sym]);
 }
 
 /* The block's symbols with the codes c. */
-static void send_symbols(isph_deflate *z, const codes *c) {
+static void send_symbols(isph_deflate_coder *z, const codes *c) {
   unsigned k;
   for (k = 0; k < z->nsym; k++) {
     unsigned ll = z->sym_ll[k];
@@ -148,7 +148,7 @@ static unsigned long symbol_bits(const uint32_t *lf, const uint32_t *df, const u
 
 /* Send the symbols collected so far as one block (the last when final),
  * with its own Huffman codes or the fixed ones, whichever is shorter. */
-void isph_deflate_block(isph_deflate *z, int final) {
+void isph_deflate_block(isph_deflate_coder *z, int final) {
   uint32_t lf[NLIT], df[NDIST], cf[NCL];
   unsigned char lens[NLIT + NDIST], rs[NLIT + NDIST], rx[NLIT + NDIST], cl[NCL];
   codes dyn, fix;
