@@ -8,9 +8,9 @@
  * Lines of many points are thinned to the first, lowest, highest and last
  * point of each pixel column, so a long series makes a small file that looks
  * the same. Logarithms use sqrt and + - * / only. Nothing here allocates.
- * src/plot.c draws a panel from its axes (src/plotaxis.c), series
+ * src/plotpanel.c draws a panel from its axes (src/plotaxis.c), series
  * (src/plotseries.c) and the primitives of the surfaces (src/plotsurface.c),
- * which share src/plotpanel.h. */
+ * which share src/plotparts.h; src/plot.c holds the palette and log10. */
 #ifndef ISPH_PLOT_H
 #define ISPH_PLOT_H
 

@@ -1,7 +1,7 @@
-/* The axes of a plot panel (src/plotpanel.h): the range over the data,
+/* The axes of a plot panel (src/plotparts.h): the range over the data,
  * widened to round ticks (or whole decades on a log axis), the pixel of a
  * value, the grid, ticks and labels. */
-#include "plotpanel.h"
+#include "plotparts.h"
 
 #define GRID 0xDDDDDDUL
 

@@ -2,9 +2,9 @@
  * them: src/plotsurface.c (the SVG and raster primitives, the polyline
  * pen), src/plotaxis.c (the range, ticks and grid of an axis),
  * src/plotseries.c (a series as a thinned line or as dots, the levels) and
- * src/plot.c (the panel: its axes, series and legend). */
-#ifndef ISPH_PLOTPANEL_H
-#define ISPH_PLOTPANEL_H
+ * src/plotpanel.c (the panel: its axes, series and legend). */
+#ifndef ISPH_PLOTPARTS_H
+#define ISPH_PLOTPARTS_H
 
 #include "plot.h"
 #include "ticks.h"

@@ -1,7 +1,7 @@
-/* The series of a plot panel (src/plotpanel.h): lines thinned to the
+/* The series of a plot panel (src/plotparts.h): lines thinned to the
  * first, lowest, highest and last point of each pixel column, dots (a
  * selection of them, at least a gap apart), and the dashed levels. */
-#include "plotpanel.h"
+#include "plotparts.h"
 
 #define LEVEL 0x888888UL
 

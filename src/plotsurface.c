@@ -1,7 +1,7 @@
-/* The surfaces of the plot writer (src/plot.h, src/plotpanel.h): SVG text
+/* The surfaces of the plot writer (src/plot.h, src/plotparts.h): SVG text
  * through a writer or an RGB raster with the bitmap font, and the
  * primitives drawn on either (text, line, dot, rectangle, polyline). */
-#include "plotpanel.h"
+#include "plotparts.h"
 
 #include <string.h>
 
