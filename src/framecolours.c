@@ -1,7 +1,7 @@
-/* The colours of a labelled frame (src/frame.h): the maps (viridis,
+/* The colours of a labelled frame (src/framecolours.h): the maps (viridis,
  * cool-warm) interpolated in integers, the range of the fluid's values
  * without its tails, and the field's label. */
-#include "frame.h"
+#include "framecolours.h"
 
 #define HIST_BINS 1024 /* bins of the histogram that finds the colour range */
 #define TAIL 0.005     /* fraction of the fluid's values left out at each end of the colour range */
