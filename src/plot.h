@@ -7,7 +7,10 @@
  * (make tradeoff's error-against-cost panels, the series of isph plot).
  * Lines of many points are thinned to the first, lowest, highest and last
  * point of each pixel column, so a long series makes a small file that looks
- * the same. Logarithms use sqrt and + - * / only. Nothing here allocates. */
+ * the same. Logarithms use sqrt and + - * / only. Nothing here allocates.
+ * src/plotpanel.c draws a panel from its axes (src/plotaxis.c), series
+ * (src/plotseries.c) and the primitives of the surfaces (src/plotsurface.c),
+ * which share src/plotparts.h; src/plot.c holds the palette and log10. */
 #ifndef ISPH_PLOT_H
 #define ISPH_PLOT_H
 
@@ -26,6 +29,9 @@ typedef struct isph_plot_series {
   int style;         /* ISPH_PLOT_* */
   double width;      /* line width or dot radius [px], 0: the default (1.5 / 3) */
   const int *ring;   /* DOTS: ring[i] != 0 draws point i larger with a black ring, or NULL */
+  const double *select; /* DOTS: only the points i with select[i] == selected are drawn (NULL: all) */
+  double selected;
+  double gap;        /* DOTS: a point less than gap px right of the last one drawn is left out (0: none) */
 } isph_plot_series;
 
 typedef struct isph_plot_axis {
