@@ -234,9 +234,11 @@ hashes: $(FINGERPRINT)
 # tests/tradeoff.mk: make tradeoff (speed/accuracy study), make bench-models
 # tests/pictures.mk: make pictures (the frames, animation and plots in tests/measured/img/)
 # tests/dambreak.mk: make bench-dambreak (the compact PPE's preconditioners on the dam break at three sizes)
+# tests/memory.mk:   make neighbours (the neighbour rows' high-water marks of a run)
 -include port/bare/bare.mk
 -include tests/fuzz.mk
 -include tests/compare.mk
 -include tests/tradeoff.mk
+-include tests/memory.mk
 -include tests/pictures.mk
 -include tests/dambreak.mk

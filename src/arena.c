@@ -13,6 +13,7 @@ isph_status isph_arena_init(isph_arena *a, void *buf, size_t bytes, isph_error *
   a->capacity = buf ? bytes : 0;
   a->used = 0;
   a->group = 0;
+  a->sized = ISPH_SIZED_FIXED;
   a->records = NULL;
   a->max_records = a->nrecords = 0;
   if (buf && ((uintptr_t)buf & (uintptr_t)(ISPH_ALIGN - 1)) != 0)
@@ -52,6 +53,7 @@ isph_status isph_arena_take(isph_arena *a, void **out, size_t count, size_t size
     r->what = what;
     r->bytes = rounded;
     r->group = a->group;
+    r->sized = a->sized;
   }
   return ISPH_OK;
 }

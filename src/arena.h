@@ -9,11 +9,24 @@
 #include <stddef.h>
 #include "isph/status.h"
 
+/* What a piece's size is proportional to (the ledger's split, isph info). */
+typedef enum isph_arena_sizing {
+  ISPH_SIZED_FIXED = 0, /* nothing: records, fixed tables */
+  ISPH_SIZED_PARTICLES, /* the particles, fluid and wall */
+  ISPH_SIZED_FLUID,     /* the fluid particles */
+  ISPH_SIZED_WALLS,     /* the wall particles */
+  ISPH_SIZED_CELLS,     /* the cells of the grid */
+  ISPH_SIZED_POOL,      /* the neighbour pool's entries */
+  ISPH_SIZED_PAIRS,     /* the pair cache's entries */
+  ISPH_SIZED_COUNT
+} isph_arena_sizing;
+
 /* One piece carved, as the arena's ledger records it. */
 typedef struct isph_arena_record {
   const char *what; /* the name given to isph_arena_take (a string that outlives the ledger) */
   size_t bytes;     /* rounded to ISPH_ALIGN */
   int group;        /* the arena's group when it was carved (the caller's tag: sim.c's model) */
+  int sized;        /* the arena's sizing when it was carved (isph_arena_sizing) */
 } isph_arena_record;
 
 typedef struct isph_arena {
@@ -21,6 +34,7 @@ typedef struct isph_arena {
   size_t capacity;     /* bytes in the buffer */
   size_t used;         /* bytes carved so far (each piece rounded up to ISPH_ALIGN) */
   int group;           /* recorded with the pieces carved from now on (0 after init) */
+  int sized;           /* likewise, isph_arena_sizing (ISPH_SIZED_FIXED after init) */
   /* optional ledger (the memory plan of isph info): every piece carved, in
    * order, into records[0 .. max_records); NULL for none */
   isph_arena_record *records;

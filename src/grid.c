@@ -81,7 +81,7 @@ isph_status isph_grid_setup(isph_grid *g, const isph_real lo[2], const isph_real
 /* What sizes each carved array, for the arena's message. */
 #define PER_CELL "the domain box over the search radius, at most ISPH_MAX_CELLS cells"
 #define PER_PARTICLE "the scene's particle count"
-#define PER_PAIR "case key capacity.neighbours or ISPH_NEIGHBOURS_PER_PARTICLE"
+#define PER_PAIR "case keys capacity.neighbours and capacity.wall_neighbours, or ISPH_NEIGHBOURS_PER_PARTICLE"
 
 isph_status isph_grid_carve(isph_grid *g, isph_arena *a, int cap_particles, long cap_neighbours,
                             isph_error *err) {
@@ -97,14 +97,19 @@ isph_status isph_grid_carve(isph_grid *g, isph_arena *a, int cap_particles, long
                           "grid: particle pool of %d > ISPH_MAX_PARTICLES=%d (rebuild with "
                           "-DISPH_MAX_PARTICLES=...)",
                           cap_particles, ISPH_MAX_PARTICLES);
-  if ((st = isph_arena_take(a, &p[0], ncell + 1, sizeof(int), "grid cell starts", PER_CELL, err)) ||
-      (st = isph_arena_take(a, &p[1], np, sizeof(int), "grid sorted particles", PER_PARTICLE, err)) ||
+  a->sized = ISPH_SIZED_CELLS;
+  if ((st = isph_arena_take(a, &p[0], ncell + 1, sizeof(int), "grid cell starts", PER_CELL, err))) return st;
+  a->sized = ISPH_SIZED_PARTICLES;
+  if ((st = isph_arena_take(a, &p[1], np, sizeof(int), "grid sorted particles", PER_PARTICLE, err)) ||
       (st = isph_arena_take(a, &p[2], np, sizeof(int), "grid particle cells", PER_PARTICLE, err)) ||
       (st = isph_arena_take(a, &p[3], np, sizeof(isph_real), "grid sorted x", PER_PARTICLE, err)) ||
       (st = isph_arena_take(a, &p[4], np, sizeof(isph_real), "grid sorted y", PER_PARTICLE, err)) ||
-      (st = isph_arena_take(a, &p[5], np + 1, sizeof(long), "neighbour row starts", PER_PARTICLE, err)) ||
-      (st = isph_arena_take(a, &p[6], (size_t)cap_neighbours, sizeof(int), "neighbour pool", PER_PAIR, err)))
+      (st = isph_arena_take(a, &p[5], np + 1, sizeof(long), "neighbour row starts", PER_PARTICLE, err)))
     return st;
+  a->sized = ISPH_SIZED_POOL;
+  if ((st = isph_arena_take(a, &p[6], (size_t)cap_neighbours, sizeof(int), "neighbour pool", PER_PAIR, err)))
+    return st;
+  a->sized = ISPH_SIZED_FIXED;
   g->cell_start = (int *)p[0];
   g->sorted = (int *)p[1];
   g->cell_of = (int *)p[2];
@@ -114,9 +119,16 @@ isph_status isph_grid_carve(isph_grid *g, isph_arena *a, int cap_particles, long
   g->col = (int *)p[6];
   g->cap_particles = cap_particles;
   g->cap_neighbours = cap_neighbours;
+  isph_grid_walls(g, cap_particles, ISPH_GRID_WALL_ROWS_ALL, cap_neighbours);
   g->n = 0;
   g->max_row = 0;
   return ISPH_OK;
+}
+
+void isph_grid_walls(isph_grid *g, int n_fluid, isph_grid_wall_rows wall_rows, long cap_fluid_rows) {
+  g->n_fluid = n_fluid;
+  g->wall_rows = (int)wall_rows;
+  g->cap_fluid_rows = cap_fluid_rows < g->cap_neighbours ? cap_fluid_rows : g->cap_neighbours;
 }
 
 void isph_grid_delta(const isph_grid *g, isph_real xi, isph_real yi, isph_real xj, isph_real yj,
@@ -287,6 +299,33 @@ static long scan_checked(const isph_grid *g, const blk_run *run, int nr, isph_re
   return pos;
 }
 
+/* A wall row (isph_grid_walls): as scan_checked, the fluid neighbours only
+ * (ISPH_GRID_WALL_ROWS_FLUID: the walls' Shepard sums read no others), or
+ * every neighbour of a wall with a fluid one and none of the others
+ * (ISPH_GRID_WALL_ROWS_WET: the exact projection's wall unknowns are the
+ * walls with a fluid neighbour; a row without one meets no fluid row). The
+ * entries kept are in the order of the full row, so every sum over them
+ * is the full row's sum. The dam break's wall rows take 1.2 (fluid) and 4.8
+ * (wet) entries per wall particle at most, against 19 for full rows
+ * (tests/measured/memory.md). */
+static long scan_wall(const isph_grid *g, const blk_run *run, int nr, isph_real xi, isph_real yi, long pos) {
+  const isph_real r2 = g->radius * g->radius, *xs = g->xs, *ys = g->ys;
+  const int fluid_only = g->wall_rows == ISPH_GRID_WALL_ROWS_FLUID;
+  const long start = pos;
+  int k, m, wet = 0;
+  for (k = 0; k < nr; k++)
+    for (m = run[k].begin; m < run[k].end; m++) {
+      const isph_real dx = (xi - xs[m]) + run[k].sx, dy = (yi - ys[m]) + run[k].sy;
+      const int j = g->sorted[m];
+      if (!(dx * dx + dy * dy <= r2)) continue;
+      if (j < g->n_fluid) wet = 1;
+      else if (fluid_only) continue;
+      if (pos < g->cap_neighbours) g->col[pos] = j;
+      pos++;
+    }
+  return wet || fluid_only ? pos : start;
+}
+
 /* Rows in particle order, each scanning its block's cells in ascending order
  * (cells hold ascending indices): row i is sorted by (cell, index). The block
  * is made once per run of particles in the same cell. Returns the entries
@@ -302,13 +341,37 @@ static long search(isph_grid *g, int n, const isph_real *x, const isph_real *y) 
       last = cell_of[i];
       nr = block_runs(g, last, run, &cand);
     }
-    if (pos + cand <= g->cap_neighbours) pos = scan(g, run, nr, x[i], y[i], pos);
+    if (i >= g->n_fluid && g->wall_rows != ISPH_GRID_WALL_ROWS_ALL) pos = scan_wall(g, run, nr, x[i], y[i], pos);
+    else if (pos + cand <= g->cap_neighbours) pos = scan(g, run, nr, x[i], y[i], pos);
     else pos = scan_checked(g, run, nr, x[i], y[i], pos);
     if (pos - row[i] > max_row) max_row = pos - row[i];
   }
   row[n] = pos;
   g->max_row = max_row;
   return pos;
+}
+
+/* Entries of the fluid rows of the last search of n particles (row[n] at
+ * most: an overflowing search stores row starts past the pool). */
+static long fluid_rows(const isph_grid *g, int n) { return g->row[g->n_fluid < n ? g->n_fluid : n]; }
+
+/* The pool overflowed (need entries), or its fluid rows did: the message
+ * splits the need by fluid and wall rows. */
+static isph_status pool_full(const isph_grid *g, int n, long need, isph_error *err) {
+  const int nf = g->n_fluid < n ? g->n_fluid : n;
+  const long in_fluid = fluid_rows(g, n);
+  if (need <= g->cap_neighbours)
+    return isph_error_set(err, ISPH_E_CAPACITY,
+                          "neighbour pool full: the fluid rows need %ld > %ld entries (%.1f per fluid particle for "
+                          "%d fluid particles, self included; the pair cache holds the fluid rows; raise the case "
+                          "key capacity.neighbours or ISPH_NEIGHBOURS_PER_PARTICLE)",
+                          in_fluid, g->cap_fluid_rows, (double)in_fluid / (double)(nf > 0 ? nf : 1), nf);
+  return isph_error_set(err, ISPH_E_CAPACITY,
+                        "neighbour pool full: need %ld > capacity %ld entries (%.1f per fluid particle for %d fluid "
+                        "particles, %.1f per wall particle for %d wall particles, self included; raise the case key "
+                        "capacity.neighbours or capacity.wall_neighbours, or ISPH_NEIGHBOURS_PER_PARTICLE)",
+                        need, g->cap_neighbours, (double)in_fluid / (double)(nf > 0 ? nf : 1), nf,
+                        (double)(need - in_fluid) / (double)(n - nf > 0 ? n - nf : 1), n - nf);
 }
 
 isph_status isph_grid_build(isph_grid *g, int n, const isph_real *x, const isph_real *y, isph_error *err) {
@@ -327,13 +390,9 @@ isph_status isph_grid_build(isph_grid *g, int n, const isph_real *x, const isph_
   st = bin(g, n, x, y, err);
   if (st) return st;
   need = search(g, n, x, y);
-  if (need > g->cap_neighbours) {
+  if (need > g->cap_neighbours || fluid_rows(g, n) > g->cap_fluid_rows) {
     g->max_row = 0;
-    return isph_error_set(err, ISPH_E_CAPACITY,
-                          "neighbour pool full: need %ld > capacity %ld entries (%.1f per particle for %d "
-                          "particles, self included; raise the case key capacity.neighbours or "
-                          "ISPH_NEIGHBOURS_PER_PARTICLE)",
-                          need, g->cap_neighbours, (double)need / (double)(n > 0 ? n : 1), n);
+    return pool_full(g, n, need, err);
   }
   g->n = n;
   return ISPH_OK;

@@ -26,6 +26,13 @@
 #include "arena.h"
 #include "isph/real.h"
 
+/* What the rows of the wall particles hold (isph_grid_walls). */
+typedef enum isph_grid_wall_rows {
+  ISPH_GRID_WALL_ROWS_ALL = 0,   /* every neighbour, as a fluid row */
+  ISPH_GRID_WALL_ROWS_FLUID = 1, /* the fluid neighbours only */
+  ISPH_GRID_WALL_ROWS_WET = 2    /* every neighbour where one of them is fluid, else none */
+} isph_grid_wall_rows;
+
 typedef struct isph_grid {
   /* geometry, fixed at set-up */
   isph_real lo[2], hi[2]; /* domain box [m]; particles must stay inside */
@@ -37,6 +44,10 @@ typedef struct isph_grid {
   /* capacities (fixed at carving) */
   int cap_particles;  /* particles the arrays hold */
   long cap_neighbours; /* entries the neighbour pool holds */
+  long cap_fluid_rows; /* entries the fluid rows (the first n_fluid) may take, <= cap_neighbours */
+  /* rows: the particles from n_fluid on are walls, their rows as wall_rows says */
+  int n_fluid;
+  int wall_rows;       /* isph_grid_wall_rows */
   /* cell list */
   int *cell_start; /* [nc0*nc1 + 1] first sorted slot of each cell */
   int *sorted;     /* [cap_particles] particle indices sorted by cell, stable */
@@ -65,13 +76,21 @@ isph_status isph_grid_setup(isph_grid *g, const isph_real lo[2], const isph_real
 isph_status isph_grid_carve(isph_grid *g, isph_arena *a, int cap_particles, long cap_neighbours,
                             isph_error *err);
 
+/* The particles from n_fluid on are walls, whose rows hold what wall_rows
+ * (isph_grid_wall_rows) says, in the order of a full row; the fluid rows
+ * before them may take cap_fluid_rows entries of the pool at most (a pair
+ * cache of that length covers them: sim.c). Call after carving; without
+ * it every row is full and may take the whole pool. */
+void isph_grid_walls(isph_grid *g, int n_fluid, isph_grid_wall_rows wall_rows, long cap_fluid_rows);
+
 /* Build the cell list and the neighbour CSR for n particles at (x[i], y[i]).
  * Every pair with separation r <= radius is listed (r < radius strictly is not
  * required: the kernel is zero at the support edge). Fails with
  * ISPH_E_DOMAIN if a particle is outside the box (naming it), or with
- * ISPH_E_CAPACITY if the pool would overflow (nothing is written past it; the
- * message names the exact need and the case key capacity.neighbours) or n >
- * cap_particles. On failure n is 0 and the lists are not valid. Cost: one
+ * ISPH_E_CAPACITY if the pool would overflow, or the fluid rows would take
+ * more than cap_fluid_rows (nothing is written past it; the message names the
+ * exact need and the case keys capacity.neighbours and
+ * capacity.wall_neighbours), or n > cap_particles. On failure n is 0 and the lists are not valid. Cost: one
  * pass to bin, then per particle its up-to-9 cells (the block is made once per
  * run of consecutive particles in one cell). */
 isph_status isph_grid_build(isph_grid *g, int n, const isph_real *x, const isph_real *y, isph_error *err);

@@ -236,8 +236,13 @@ static const isph_key keys[] = {
          "initial velocity field (strain: u = -U (x - xc) / R, v = U (y - yc) / R about disc.1)"),
     REAL("init.speed", init_speed, 1.0, 0, 1e3, "m/s", "velocity scale U of init.flow"),
 
-    INT("capacity.neighbours", neighbours, ISPH_NEIGHBOURS_PER_PARTICLE, 1, 1024, "-",
-        "neighbour-pool entries per particle (mean, self included)"),
+    INT("capacity.neighbours", neighbours, ISPH_NEIGHBOURS_PER_PARTICLE, 0, 1024, "-",
+        "neighbour-pool entries per fluid particle (mean, self included; 0: pi (R/dx)^2 for the search radius R "
+        "plus ISPH_NEIGHBOURS_HEADROOM percent)"),
+    INT("capacity.wall_neighbours", wall_neighbours, ISPH_WALL_NEIGHBOURS_PER_PARTICLE, 0, 1024, "-",
+        "neighbour-pool entries per wall particle (mean; a wall row holds its fluid neighbours, or with the exact "
+        "projection every neighbour of a wall next to fluid; 0: a third of capacity.neighbours, two thirds with the "
+        "exact projection)"),
     INT("output.png_width", png_width, 640, 16, 8192, "pixels", "PNG snapshot width"),
     ENUM("output.png_field", png_field, ISPH_PNG_PRESSURE, CHOICES5(PNG_NAMES),
          "what the PNG snapshot colours (concentration: 0..1, 0 in one-fluid scenes)"),

@@ -41,86 +41,134 @@ int isph_sim_finished(const isph_sim *s) {
   return isph_sim_reached(s, s->prm.t_end);
 }
 
-#define TAKE(ptr, count, what)                                                                   \
+/* Carve `count` elements of *ptr named `what`, recorded as sized by `by`
+ * (isph_arena_sizing: the split of isph info). */
+#define TAKE(ptr, count, by, what)                                                               \
   do {                                                                                          \
     void *t_;                                                                                   \
+    a->sized = (by);                                                                            \
     st = isph_arena_take(a, &t_, (size_t)(count), sizeof *(ptr), what, "the scene size", err); \
     if (st) return st;                                                                          \
     (ptr) = t_;                                                                                 \
   } while (0)
+#define ALL ISPH_SIZED_PARTICLES
+#define FLUID ISPH_SIZED_FLUID
 
 static isph_status carve(isph_sim *s, isph_arena *a, isph_error *err) {
   isph_status st;
   int n = s->n, nf = s->n_fluid;
   long np = s->cap_pairs;
-  TAKE(s->x, n, "x");
-  TAKE(s->y, n, "y");
-  TAKE(s->u, n, "u");
-  TAKE(s->v, n, "v");
-  TAKE(s->p, n, "pressure");
-  TAKE(s->rho, n, "density");
-  TAKE(s->m, n, "mass");
-  TAKE(s->kind, n, "kind");
-  TAKE(s->surface, n, "surface flag");
-  TAKE(s->depth, n - nf, "wall depth");
+  const int exact = s->prm.projection == ISPH_PROJ_EXACT;
+  TAKE(s->x, n, ALL, "x");
+  TAKE(s->y, n, ALL, "y");
+  TAKE(s->u, n, ALL, "u");
+  TAKE(s->v, n, ALL, "v");
+  TAKE(s->p, n, ALL, "pressure");
+  TAKE(s->rho, n, ALL, "density");
+  TAKE(s->m, n, ALL, "mass");
+  TAKE(s->kind, n, ALL, "kind");
+  TAKE(s->surface, n, ALL, "surface flag");
+  TAKE(s->depth, n - nf, ISPH_SIZED_WALLS, "wall depth");
   /* model arrays, only for a scene that uses the model (and a build that has
    * it: isph_params_check refuses the keys of a model compiled out) */
   a->group = ISPH_MODEL_SCALAR;
-  if (s->with_c) TAKE(s->c, n, "concentration");
+  if (s->with_c) TAKE(s->c, n, ALL, "concentration");
   a->group = ISPH_MODEL_POROUS;
   if (s->with_porous) {
-    TAKE(s->eta, n, "porosity");
-    TAKE(s->dfac, nf, "drag factor");
+    TAKE(s->eta, n, ALL, "porosity");
+    TAKE(s->dfac, nf, FLUID, "drag factor");
   }
   a->group = ISPH_MODEL_SPS;
   if (s->with_sps) {
-    TAKE(s->nut, nf, "SPS eddy viscosity");
-    TAKE(s->tau, 3 * (long)nf, "SPS stress");
+    TAKE(s->nut, nf, FLUID, "SPS eddy viscosity");
+    TAKE(s->tau, 3 * (long)nf, FLUID, "SPS stress");
   }
   a->group = ISPH_MODEL_CORE;
-  TAKE(s->us, n, "u*");
-  TAKE(s->vs, n, "v*");
-  TAKE(s->phi, n, "kernel sum");
-  TAKE(s->divr, n, "position divergence");
-  TAKE(s->ax, nf, "acceleration x");
-  TAKE(s->ay, nf, "acceleration y");
-  TAKE(s->hwx, nf, "PPE wall term x");
-  TAKE(s->hwy, nf, "PPE wall term y");
-  TAKE(s->gw, 4 * (long)nf, "wall pressure-gradient tensor");
-  TAKE(s->swx, nf, "wall kernel-gradient sum x");
-  TAKE(s->swy, nf, "wall kernel-gradient sum y");
-  TAKE(s->rhs, s->prm.projection == ISPH_PROJ_EXACT ? n : nf, "PPE right-hand side");
-  if (s->prm.projection == ISPH_PROJ_EXACT) {
-    TAKE(s->pact, n, "projection unknowns");
-    TAKE(s->psx, n, "projection kernel-gradient sum x");
-    TAKE(s->psy, n, "projection kernel-gradient sum y");
-    TAKE(s->pdiag, n, "projection diagonal");
-    TAKE(s->pvol, n, "projection volumes");
+  TAKE(s->us, n, ALL, "u*");
+  TAKE(s->vs, n, ALL, "v*");
+  TAKE(s->phi, n, ALL, "kernel sum");
+  TAKE(s->divr, n, ALL, "position divergence");
+  TAKE(s->ax, nf, FLUID, "acceleration x");
+  TAKE(s->ay, nf, FLUID, "acceleration y");
+  TAKE(s->hwx, nf, FLUID, "PPE wall term x");
+  TAKE(s->hwy, nf, FLUID, "PPE wall term y");
+  TAKE(s->gw, 4 * (long)nf, FLUID, "wall pressure-gradient tensor");
+  TAKE(s->swx, nf, FLUID, "wall kernel-gradient sum x");
+  TAKE(s->swy, nf, FLUID, "wall kernel-gradient sum y");
+  if (exact) TAKE(s->rhs, n, ALL, "PPE right-hand side");
+  else TAKE(s->rhs, nf, FLUID, "PPE right-hand side");
+  if (exact) {
+    TAKE(s->pact, n, ALL, "projection unknowns");
+    TAKE(s->psx, n, ALL, "projection kernel-gradient sum x");
+    TAKE(s->psy, n, ALL, "projection kernel-gradient sum y");
+    TAKE(s->pdiag, n, ALL, "projection diagonal");
+    TAKE(s->pvol, n, ALL, "projection volumes");
   }
-  TAKE(s->gpx, nf, "pressure gradient x");
-  TAKE(s->gpy, nf, "pressure gradient y");
+  TAKE(s->gpx, nf, FLUID, "pressure gradient x");
+  TAKE(s->gpy, nf, FLUID, "pressure gradient y");
   a->group = ISPH_MODEL_KGC;
-  if (s->prm.pressure_gradient == ISPH_PGRAD_DIFFERENCE_KGC) TAKE(s->kgc, 4 * (long)nf, "kernel-gradient correction");
+  if (s->prm.pressure_gradient == ISPH_PGRAD_DIFFERENCE_KGC)
+    TAKE(s->kgc, 4 * (long)nf, FLUID, "kernel-gradient correction");
   a->group = ISPH_MODEL_IMPLICIT_FS;
-  if (s->prm.free_surface == ISPH_FS_IMPLICIT) TAKE(s->fsv, 3 * (long)nf, "implicit free-surface completion");
+  if (s->prm.free_surface == ISPH_FS_IMPLICIT) TAKE(s->fsv, 3 * (long)nf, FLUID, "implicit free-surface completion");
   a->group = ISPH_MODEL_POROUS;
   if (s->prm.free_surface == ISPH_FS_IMPLICIT && s->with_porous)
-    TAKE(s->fsg, 3 * (long)nf, "porous free-surface completion");
+    TAKE(s->fsg, 3 * (long)nf, FLUID, "porous free-surface completion");
   a->group = ISPH_MODEL_CORE;
-  TAKE(s->pgx, np, "pair kernel gradient x");
-  TAKE(s->pgy, np, "pair kernel gradient y");
-  TAKE(s->plf, np, "pair Laplacian factor");
-  TAKE(s->mat, np, "PPE matrix values");
+  TAKE(s->pgx, np, ISPH_SIZED_PAIRS, "pair kernel gradient x");
+  TAKE(s->pgy, np, ISPH_SIZED_PAIRS, "pair kernel gradient y");
+  TAKE(s->plf, np, ISPH_SIZED_PAIRS, "pair Laplacian factor");
+  TAKE(s->mat, np, ISPH_SIZED_PAIRS, "PPE matrix values");
+  a->sized = ALL;
   st = isph_cg_carve(&s->cg, a, n, err);
   if (st) return st;
   /* the multigrid hierarchy of the compact PPE (nf rows; the exact
    * projection's CG is Jacobi-preconditioned, projection.c) */
   a->group = ISPH_MODEL_AMG;
-  if (s->prm.projection == ISPH_PROJ_COMPACT && s->prm.preconditioner == ISPH_PRECOND_AMG)
+  a->sized = FLUID;
+  if (!exact && s->prm.preconditioner == ISPH_PRECOND_AMG)
     st = isph_amg_carve(&s->amg, a, nf, np, s->prm.amg_strength, err);
   a->group = ISPH_MODEL_CORE;
   if (st) return st;
-  return isph_grid_carve(&s->grid, a, n, np, err);
+  st = isph_grid_carve(&s->grid, a, n, s->cap_pool, err);
+  if (st) return st;
+  isph_grid_walls(&s->grid, nf, exact ? ISPH_GRID_WALL_ROWS_WET : ISPH_GRID_WALL_ROWS_FLUID, np);
+  return ISPH_OK;
+}
+
+/* Particles within the search radius R of a particle at the spacing dx of
+ * the lattice, on average: pi (R / dx)^2, 22.9 for the Wendland kernel at
+ * h/dx = 1.3 with shift.max = 0.05 (R = 2.7 dx; the square lattice itself
+ * has 21 points within it, a disordered set about this many). */
+static double mean_neighbours(isph_real radius, isph_real dx) {
+  const double q = (double)radius / (double)dx;
+  return (double)ISPH_PI * q * q;
+}
+
+/* The neighbour pool: capacity.neighbours entries per fluid particle and
+ * capacity.wall_neighbours per wall particle, where 0 means from the kernel:
+ * mean_neighbours plus ISPH_NEIGHBOURS_HEADROOM percent for a fluid particle
+ * (28 at the defaults), and a third of that for a wall particle whose row
+ * holds its fluid neighbours (the compact projection: the walls' Shepard
+ * sums, walls.c; on a flat wall at most 8 entries of the first layer, 3.7 per
+ * particle of three layers all wet), two thirds where it holds every
+ * neighbour of a wall with a fluid one (the exact projection's wall unknowns:
+ * 13 per particle of a channel's three layers all wet). The fluid rows come
+ * first, so a pair cache of the fluid rows' capacity covers them (the compact
+ * projection reads no pair of a wall row); the exact projection's covers
+ * the wall rows as well. Sized per row kind, not per particle at the
+ * longest row: the dam break needs at most 22.5 entries per fluid particle
+ * and 4.8 per wall particle, where 40 per particle of either kind had been
+ * carved (tests/measured/memory.md). */
+static void capacities(isph_sim *s, isph_real radius) {
+  const isph_params *p = &s->prm;
+  const long nw = s->n - s->n_fluid;
+  const int exact = p->projection == ISPH_PROJ_EXACT;
+  const double mean = mean_neighbours(radius, p->dx) * (100 + ISPH_NEIGHBOURS_HEADROOM) / 100;
+  s->row_fluid = p->neighbours > 0 ? p->neighbours : (int)mean + ((double)(int)mean < mean);
+  s->row_wall = p->wall_neighbours > 0 ? p->wall_neighbours : (s->row_fluid * (exact ? 2 : 1) + 2) / 3;
+  s->cap_pool = (long)s->n_fluid * s->row_fluid + nw * s->row_wall;
+  s->cap_pairs = exact ? s->cap_pool : (long)s->n_fluid * s->row_fluid;
 }
 
 /* Grid search radius: the kernel support plus a skin covering the shifting of
@@ -141,8 +189,8 @@ static isph_status setup(isph_sim *s, const isph_params *prm, isph_error *err) {
   st = isph_sim_count(prm, &s->n_fluid, &nw, err);
   if (st) return st;
   s->n = s->n_fluid + nw;
-  s->cap_pairs = (long)s->n * prm->neighbours;
   isph_kernel_init(&s->kern, (isph_kernel_kind)prm->kernel, isph_params_h(prm));
+  capacities(s, search_radius(prm, &s->kern));
   lo[0] = prm->domain[0];
   lo[1] = prm->domain[1];
   hi[0] = prm->domain[2];
@@ -175,6 +223,12 @@ static const struct {
               {"SPS turbulence", "ISPH_WITH_SPS", ISPH_WITH_SPS},
               {"porous media", "ISPH_WITH_POROUS", ISPH_WITH_POROUS}};
 ISPH_STATIC_ASSERT(sizeof model_info / sizeof model_info[0] == ISPH_MODEL_COUNT, models_count);
+/* the arena's sizing tags are the plan's */
+ISPH_STATIC_ASSERT((int)ISPH_SIZED_COUNT == (int)ISPH_PLAN_SIZINGS && (int)ISPH_SIZED_POOL == (int)ISPH_PLAN_POOL &&
+                       (int)ISPH_SIZED_PAIRS == (int)ISPH_PLAN_PAIRS && (int)ISPH_SIZED_FLUID == (int)ISPH_PLAN_FLUID &&
+                       (int)ISPH_SIZED_WALLS == (int)ISPH_PLAN_WALLS && (int)ISPH_SIZED_CELLS == (int)ISPH_PLAN_CELLS &&
+                       (int)ISPH_SIZED_PARTICLES == (int)ISPH_PLAN_PARTICLES,
+                   sizings);
 
 isph_status isph_sim_plan(const isph_params *prm, isph_plan *plan, isph_error *err) {
   static isph_sim counting; /* large struct: not on a small stack */
@@ -203,8 +257,16 @@ isph_status isph_sim_plan(const isph_params *prm, isph_plan *plan, isph_error *e
     plan->array[k].what = records[k].what;
     plan->array[k].bytes = records[k].bytes;
     plan->array[k].model = (isph_model)records[k].group;
+    plan->array[k].sized = (isph_plan_sizing)records[k].sized;
     plan->model[records[k].group].bytes += records[k].bytes;
+    plan->sized[records[k].sized] += records[k].bytes;
   }
+  plan->row_fluid = s->row_fluid;
+  plan->row_wall = s->row_wall;
+  plan->mean_neighbours = mean_neighbours(s->grid.radius, prm->dx);
+  plan->pool = s->cap_pool;
+  plan->pairs = s->cap_pairs;
+  plan->wall_rows_wet = s->grid.wall_rows == ISPH_GRID_WALL_ROWS_WET;
   return ISPH_OK;
 }
 
@@ -297,4 +359,6 @@ void isph_sim_view(const isph_sim *s, isph_view *v) {
   v->prm = &s->prm;
   v->neighbours = s->grid.n == s->n ? s->grid.row[s->grid.n] : 0;
   v->neighbour_pool = s->grid.cap_neighbours;
+  v->row_fluid = s->row_fluid;
+  v->row_wall = s->row_wall;
 }

@@ -32,6 +32,12 @@ struct isph_sim {
   int with_c;      /* concentration c: scalar.N regions */
   int with_sps;    /* SPS nut, tau: sps.enabled */
   int with_porous; /* porosity eta, drag factors dfac: porous.N zones */
+  /* neighbour capacities (sim.c): entries per fluid and per wall particle
+   * (capacity.neighbours, capacity.wall_neighbours, or from the kernel), the
+   * pool of both, and the pair cache: the fluid rows (the compact projection
+   * reads no pair of a wall row) or, with the exact projection, the pool */
+  int row_fluid, row_wall;
+  long cap_pool;
   long cap_pairs;
   /* particle state (what a restart needs) */
   isph_real *x, *y;   /* position [m] */
@@ -71,7 +77,7 @@ struct isph_sim {
   isph_real *psx, *psy; /* [n] exact projection: S_r = sum_k V_k grad W_rk over all neighbours */
   isph_real *pdiag;     /* [n] exact projection: diagonal of its operator */
   isph_real *pvol;      /* [n] exact projection: the volumes m / rho of the step */
-  /* pair cache (one entry per neighbour-list entry) */
+  /* pair cache (one entry per neighbour-list entry of the rows it covers: cap_pairs) */
   isph_real *pgx, *pgy; /* grad_i W_ij */
   isph_real *plf;       /* (r_ij . grad_i W_ij) / (r_ij^2 + eps^2) <= 0 */
   isph_real *mat;       /* PPE matrix values */

@@ -21,10 +21,28 @@
 #ifndef ISPH_MAX_PARTICLES
 #define ISPH_MAX_PARTICLES 4000000
 #endif
-/* Default neighbour-pool size per particle (mean entries per row, self
- * included); a case may change it with the key capacity.neighbours. */
+/* Default neighbour-pool size per fluid particle (mean entries of a fluid
+ * row, self included); a case may change it with the key
+ * capacity.neighbours. 0: from the kernel, the mean particle count within
+ * the search radius R, pi (R/dx)^2 (22.9 at the default h/dx = 1.3), plus
+ * ISPH_NEIGHBOURS_HEADROOM percent (src/sim.c). */
 #ifndef ISPH_NEIGHBOURS_PER_PARTICLE
-#define ISPH_NEIGHBOURS_PER_PARTICLE 64
+#define ISPH_NEIGHBOURS_PER_PARTICLE 0
+#endif
+/* Default neighbour-pool size per wall particle (mean entries of a wall row;
+ * the case key capacity.wall_neighbours). A wall row holds the fluid
+ * neighbours only (the compact projection: the walls' Shepard sums), or
+ * every neighbour of a wall with a fluid one (the exact projection: the
+ * walls' pressures are unknowns). 0: a third (compact) or two thirds
+ * (exact) of the fluid particles' capacity (src/sim.c). */
+#ifndef ISPH_WALL_NEIGHBOURS_PER_PARTICLE
+#define ISPH_WALL_NEIGHBOURS_PER_PARTICLE 0
+#endif
+/* Headroom of the automatic neighbour capacity over pi (R/dx)^2, in percent
+ * (tests/measured/memory.md: the fluid rows' mean reached 1.055 times it in
+ * the strained drop of cases/elliptic_drop.case, 0.98 in the dam break). */
+#ifndef ISPH_NEIGHBOURS_HEADROOM
+#define ISPH_NEIGHBOURS_HEADROOM 20
 #endif
 /* Largest number of cells of the cell-linked list (cells per axis multiplied). */
 #ifndef ISPH_MAX_CELLS
@@ -142,8 +160,8 @@
 #if ISPH_MAX_PARTICLES < 1 || ISPH_MAX_PARTICLES > 100000000
 #error "ISPH_MAX_PARTICLES must be in [1, 1e8] (indices are int)"
 #endif
-#if ISPH_NEIGHBOURS_PER_PARTICLE < 1
-#error "ISPH_NEIGHBOURS_PER_PARTICLE must be at least 1 (the particle itself)"
+#if ISPH_NEIGHBOURS_PER_PARTICLE < 0 || ISPH_WALL_NEIGHBOURS_PER_PARTICLE < 0 || ISPH_NEIGHBOURS_HEADROOM < 0
+#error "ISPH_NEIGHBOURS_PER_PARTICLE and ISPH_WALL_NEIGHBOURS_PER_PARTICLE must be >= 0 (0: automatic), ISPH_NEIGHBOURS_HEADROOM >= 0"
 #endif
 #if ISPH_MAX_CELLS < 9
 #error "ISPH_MAX_CELLS must be at least 9 (a 3 x 3 cell block)"

@@ -193,7 +193,8 @@ typedef struct isph_params {
   int init_flow;           /* isph_init_flow */
   isph_real init_speed;    /* U [m/s] for init_flow */
   /* capacities */
-  int neighbours;          /* neighbour-pool entries per particle (mean) */
+  int neighbours;          /* neighbour-pool entries per fluid particle (mean); 0: from the kernel (sim.c) */
+  int wall_neighbours;     /* neighbour-pool entries per wall particle (mean); 0: from the fluid's (sim.c) */
   /* output */
   int png_width;           /* PNG snapshot width [pixels]; height from the extent shown */
   int png_field;           /* isph_png_field */
@@ -211,7 +212,7 @@ typedef struct isph_params {
  * wall, scalar, porous: ISPH_MAX_RECTS entries each; probe, gauge:
  * ISPH_MAX_PROBES each) add one slot per entry (src/keys.c checks its table
  * against this count at compile time). */
-#define ISPH_PARAMS_SINGLE_KEYS 65
+#define ISPH_PARAMS_SINGLE_KEYS 66
 /* Ints of the line table isph_params_load fills: the line of each key. */
 #define ISPH_PARAMS_LINES (ISPH_PARAMS_SINGLE_KEYS + 5 * ISPH_MAX_RECTS + 2 * ISPH_MAX_PROBES)
 

@@ -72,10 +72,23 @@ typedef enum isph_model {
   ISPH_MODEL_COUNT
 } isph_model;
 
+/* What an array's size is proportional to (the split of isph info). */
+typedef enum isph_plan_sizing {
+  ISPH_PLAN_FIXED,     /* nothing: the record, fixed tables */
+  ISPH_PLAN_PARTICLES, /* every particle */
+  ISPH_PLAN_FLUID,     /* the fluid particles (the AMG hierarchy: its rows) */
+  ISPH_PLAN_WALLS,     /* the wall particles */
+  ISPH_PLAN_CELLS,     /* the grid's cells */
+  ISPH_PLAN_POOL,      /* the neighbour pool's entries */
+  ISPH_PLAN_PAIRS,     /* the pair cache's entries */
+  ISPH_PLAN_SIZINGS
+} isph_plan_sizing;
+
 typedef struct isph_plan_array {
   const char *what;   /* "pressure", "neighbour pool", ... */
   size_t bytes;       /* rounded to ISPH_ALIGN */
   isph_model model;
+  isph_plan_sizing sized;
 } isph_plan_array;
 
 typedef struct isph_plan_model {
@@ -93,6 +106,15 @@ typedef struct isph_plan {
   int narrays;
   isph_plan_array array[ISPH_PLAN_MAX];
   isph_plan_model model[ISPH_MODEL_COUNT];
+  size_t sized[ISPH_PLAN_SIZINGS]; /* bytes by what sizes them */
+  /* the neighbour pool: entries per fluid and per wall particle (capacity.neighbours,
+   * capacity.wall_neighbours; from the kernel where those are 0), the mean particle count
+   * within the search radius they start from, the pool's and the pair cache's entries, and
+   * what a wall row holds */
+  int row_fluid, row_wall;
+  double mean_neighbours;
+  long pool, pairs;
+  int wall_rows_wet; /* 1: every neighbour of a wall with a fluid one (exact projection); 0: its fluid ones */
 } isph_plan;
 
 /* The memory plan of the scene (counting only: nothing is carved). */
@@ -129,7 +151,8 @@ typedef struct isph_view {
   const isph_stats *stats;             /* what the last step measured */
   const isph_params *prm;              /* the parameters s runs */
   long neighbours;                     /* neighbour-list entries of the last search (0 before it) */
-  long neighbour_pool;                 /* entries the pool holds (capacity.neighbours per particle) */
+  long neighbour_pool;                 /* entries the pool holds (isph_plan: pool) */
+  int row_fluid, row_wall;             /* its entries per fluid and per wall particle (isph_plan) */
 } isph_view;
 
 void isph_sim_view(const isph_sim *s, isph_view *v);

@@ -154,7 +154,8 @@ cross-trace: $(CROSS_ELF) cross-host cross-check-qemu
 # cross-run checks a scene that fits: in 256 KiB the built-in dam break at
 # dx = a/8 (128 fluid and 234 wall particles, 3 wall layers), in 1 MiB the
 # built-in case itself (1358 particles), both with capacity.neighbours 24
-# (the pool's high-water is 17-19 entries per particle), to time.end.
+# entries per fluid particle (the fluid rows' high-water is 22.1 per fluid
+# particle; the wall rows keep their default), to time.end.
 CROSS_SMALL_BOARD = CROSS_HEAP=4096 CROSS_STACK=4096 CROSS_RAM_FILE=1 CROSS_EXTRA_CFLAGS=-DISPH_BARE_RAM_FILES=0 \
   CROSS_STEPS=0
 CROSS_A8_SETS = dx=0.01825 domain=-0.05475,-0.05475,0.63875,0.6 wall.1=-0.05475,-0.05475,0.63875,0 \

@@ -7,7 +7,8 @@
 # built-in case needs on the target (asked of the image itself: `--info` under
 # qemu, since the target's long and size_t are 4 bytes, not the host's 8),
 # and the largest scene of the same mix that fits in 256 KiB and in 1 MiB of
-# RAM, for capacity.neighbours = the case's value and = NEIGHBOURS_LOW.
+# RAM, for capacity.neighbours (entries per fluid particle) = the case's value
+# (0 when it has none: from the kernel) and = NEIGHBOURS_LOW.
 #
 # The RAM a scene needs: fixed + arena, fixed = .data + the .bss without the
 # arena and the RAM files + STACK + HEAP (what the board must reserve: the
@@ -37,7 +38,7 @@ sect() { # ELF SECTION: its bytes
 }
 
 k_case=$(awk -F= '$1 ~ /^[ \t]*capacity.neighbours[ \t]*$/ { gsub(/[ \t]/, "", $2); print $2 }' "$CASE")
-k_case=${k_case:-64}
+k_case=${k_case:-0} # 0: from the kernel (src/sim.c)
 echo "make size: Cortex-M4 images (newlib), case $CASE"
 printf '%-8s %9s %7s %9s %9s %9s %7s %7s %7s\n' image text data bss "(arena" "RAM files" "rest)" heap stack
 rows=""

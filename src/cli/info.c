@@ -27,6 +27,26 @@ static void model_line(const isph_plan_model *m, size_t total) {
            100.0 * (double)m->bytes / (double)total);
 }
 
+/* How an automatic capacity.neighbours came about. */
+static const char *auto_text(double mean) {
+  static char text[96];
+  snprintf(text, sizeof text, " = 0: pi (R/dx)^2 = %.1f within the search radius + %d %%", mean,
+           ISPH_NEIGHBOURS_HEADROOM);
+  return text;
+}
+
+/* Bytes per particle by what sizes them, the AMG hierarchy (its fluid rows) apart. */
+static void split_line(const isph_plan *pl, int n) {
+  const double per = 1.0 / (double)(n > 0 ? n : 1);
+  const size_t amg = pl->model[ISPH_MODEL_AMG].bytes;
+  printf("per particle: neighbour pool %.1f, pair cache %.1f, particle arrays %.1f, fluid arrays %.1f, wall "
+         "arrays %.1f, AMG %.1f, cells %.1f, fixed %.1f bytes\n",
+         per * (double)pl->sized[ISPH_PLAN_POOL], per * (double)pl->sized[ISPH_PLAN_PAIRS],
+         per * (double)pl->sized[ISPH_PLAN_PARTICLES], per * (double)(pl->sized[ISPH_PLAN_FLUID] - amg),
+         per * (double)pl->sized[ISPH_PLAN_WALLS], per * (double)amg, per * (double)pl->sized[ISPH_PLAN_CELLS],
+         per * (double)pl->sized[ISPH_PLAN_FIXED]);
+}
+
 int cli_info(const cli *c, const isph_params *p, isph_error *err) {
   static isph_plan plan; /* large: not on the stack */
   int n, k, fw, fh;
@@ -38,14 +58,23 @@ int cli_info(const cli *c, const isph_params *p, isph_error *err) {
          (double)isph_params_h(p), (double)p->h_over_dx, (double)p->dx);
   models_line(p);
   printf("precision: %s\n", ISPH_REAL_NAME);
-  printf("capacities: neighbours %d per particle (capacity.neighbours), ISPH_MAX_PARTICLES=%d, "
-         "ISPH_MAX_CELLS=%d\n",
-         p->neighbours, ISPH_MAX_PARTICLES, ISPH_MAX_CELLS);
+  printf("capacities: neighbours %d per fluid particle (capacity.neighbours%s), %d per wall particle "
+         "(capacity.wall_neighbours%s), ISPH_MAX_PARTICLES=%d, ISPH_MAX_CELLS=%d\n",
+         plan.row_fluid, p->neighbours > 0 ? "" : auto_text(plan.mean_neighbours), plan.row_wall,
+         p->wall_neighbours > 0 ? "" : plan.wall_rows_wet ? " = 0: two thirds of the fluid's" : " = 0: a third of the fluid's",
+         ISPH_MAX_PARTICLES, ISPH_MAX_CELLS);
+  printf("neighbour pool: %ld entries, %d x %d fluid rows + %d x %d wall rows (a wall row: %s); pair cache: "
+         "%ld entries (%s)\n",
+         plan.pool, plan.row_fluid, plan.n_fluid, plan.row_wall, plan.n_wall,
+         plan.wall_rows_wet ? "every neighbour of a wall with a fluid one, the exact projection's unknowns"
+                            : "its fluid neighbours",
+         plan.pairs, plan.wall_rows_wet ? "every row" : "the fluid rows");
   printf("memory plan (one arena):\n");
   for (k = 0; k < plan.narrays; k++)
     printf("  %-34s %12lu bytes\n", plan.array[k].what, (unsigned long)plan.array[k].bytes);
   printf("total: %lu bytes (%.2f MiB), %.1f bytes per particle\n", (unsigned long)plan.total,
          (double)plan.total / 1048576.0, (double)plan.total / (double)n);
+  split_line(&plan, n);
   printf("bytes per model:\n");
   for (k = 0; k < ISPH_MODEL_COUNT; k++) model_line(&plan.model[k], plan.total);
   isph_run_image_size(p, &fw, &fh);

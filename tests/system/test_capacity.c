@@ -127,6 +127,57 @@ static void test_neighbour_pool_in_run(void **state) {
   tu_free(b);
 }
 
+/* The pool's split (isph_sim_plan, isph info): capacity.neighbours entries
+ * per fluid particle (0: pi (R/dx)^2 = 22.9 plus 20 %: 28), capacity.wall_neighbours
+ * per wall particle (the dam break's case: 10; 0: a third of the fluid's with the
+ * compact projection, two thirds with the exact), the pair cache the fluid rows'
+ * part of it with the compact projection and all of it with the exact one,
+ * and the bytes of each. */
+static void test_neighbour_capacities(void **state) {
+  static isph_plan pl; /* large: not on the stack */
+  const char *compact[] = {"solver.projection=compact", "capacity.wall_neighbours=0"};
+  const char *exact[] = {"capacity.wall_neighbours=0"};
+  isph_params p = load("cases/dam_break.case", NULL, 0);
+  isph_error err;
+  (void)state;
+  assert_int_equal(isph_sim_plan(&p, &pl, &err), ISPH_OK);
+  assert_int_equal(pl.n_fluid, 3200);
+  assert_int_equal(pl.n_wall, 2472);
+  assert_int_equal(pl.row_fluid, 28);
+  assert_int_equal(pl.row_wall, 10);
+  assert_true(pl.mean_neighbours > 22.8 && pl.mean_neighbours < 23); /* pi 2.7^2 = 22.90 */
+  assert_true(pl.wall_rows_wet == 1);
+  assert_true(pl.pool == 28L * 3200 + 10L * 2472 && pl.pairs == pl.pool);
+  assert_true(pl.sized[ISPH_PLAN_POOL] == isph_arena_round((size_t)pl.pool * sizeof(int)));
+  assert_true(pl.sized[ISPH_PLAN_PAIRS] == 4 * isph_arena_round((size_t)pl.pairs * sizeof(isph_real)));
+  p = load("cases/dam_break.case", exact, 1);
+  assert_int_equal(isph_sim_plan(&p, &pl, &err), ISPH_OK);
+  assert_int_equal(pl.row_wall, 19);
+  p = load("cases/dam_break.case", compact, 2);
+  assert_int_equal(isph_sim_plan(&p, &pl, &err), ISPH_OK);
+  assert_int_equal(pl.row_wall, 10);
+  assert_true(pl.wall_rows_wet == 0);
+  assert_true(pl.pool == 28L * 3200 + 10L * 2472 && pl.pairs == 28L * 3200);
+}
+
+/* The compact projection's pair cache holds the fluid rows only: fluid rows
+ * past capacity.neighbours fail at the first search, with room in the pool
+ * to spare, naming the fluid rows' need and the key. */
+static void test_fluid_rows_in_run(void **state) {
+  const char *sets[] = {"solver.projection=compact", "capacity.neighbours=18", "capacity.wall_neighbours=100"};
+  isph_params p = load("cases/dam_break.case", sets, 3);
+  isph_sim *s = tu_sim_new(&p);
+  isph_error err;
+  (void)state;
+  assert_non_null(s);
+  assert_int_equal(isph_step(s, &err), ISPH_E_CAPACITY);
+  printf("  %s\n", err.message);
+  expect_text(err.message, "the fluid rows need");
+  expect_text(err.message, "> 57600 entries");
+  expect_text(err.message, "capacity.neighbours");
+  tu_sim_free(s);
+}
+
 /* ---- particles and cells ------------------------------------------------------ */
 
 static void test_max_particles(void **state) {
@@ -385,6 +436,7 @@ static void test_open_fails(void **state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_arena_every_piece),    cmocka_unit_test(test_neighbour_pool_in_run),
+      cmocka_unit_test(test_neighbour_capacities), cmocka_unit_test(test_fluid_rows_in_run),
       cmocka_unit_test(test_max_particles),        cmocka_unit_test(test_max_cells),
       cmocka_unit_test(test_png_buffer),           cmocka_unit_test(test_snapshot_buffer),
       cmocka_unit_test(test_path_buffer),          cmocka_unit_test(test_frame_index_before_run),

@@ -1,6 +1,6 @@
 /* Grid tests: cell list and neighbour CSR against an O(N^2) brute force
- * (same pairs, same order), periodic axes, borders and corners, capacity and
- * domain errors, exact arena sizing. */
+ * (same pairs, same order), periodic axes, borders and corners, the short
+ * rows of wall particles, capacity and domain errors, exact arena sizing. */
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
@@ -434,6 +434,86 @@ static void test_neighbour_pool_overflow(void **state) {
   }
 }
 
+/* Wall rows (isph_grid_walls): the particles from nf on are walls; with
+ * ISPH_GRID_WALL_ROWS_FLUID a wall row is the full row's fluid entries, with
+ * _WET the full row where it has one and empty elsewhere, in the full row's
+ * order; fluid rows are full rows. Checked against the brute force on random
+ * points (a band of fluid in the middle of the box, walls everywhere, so
+ * that both kinds of wall row occur) for every periodic combination, then
+ * the pool at the exact need and one entry short, and the fluid rows' own
+ * limit: one entry short of their need fails naming it, the pool aside. */
+static long expected_wall_rows(const long *rows, const int *cols, int n, int nf, int mode, long *erow, int *ecol) {
+  long total = 0, k;
+  int i;
+  for (i = 0; i < n; i++) {
+    int wet = 0;
+    erow[i] = total;
+    for (k = rows[i]; k < rows[i + 1]; k++) wet |= cols[k] < nf;
+    for (k = rows[i]; k < rows[i + 1]; k++)
+      if (i < nf || (mode == ISPH_GRID_WALL_ROWS_FLUID ? cols[k] < nf : wet)) ecol[total++] = cols[k];
+  }
+  erow[n] = total;
+  return total;
+}
+
+static void test_wall_rows(void **state) {
+  static const int per[4][2] = {{0, 0}, {1, 0}, {0, 1}, {1, 1}};
+  const isph_real lo[2] = {0, 0}, hi[2] = {1, 1}, r = (isph_real)0.07;
+  enum { N = 900, NF = 300 };
+  isph_real x[N], y[N];
+  long *rows, *erow = tu_alloc(sizeof(long) * (N + 1)), total;
+  int *cols, *ecol, p, mode, i;
+  isph_error err;
+  (void)state;
+  isph_error_clear(&err);
+  rng_seed(2024);
+  for (i = 0; i < N; i++) { /* fluid in 0.4 < y < 0.6, walls anywhere */
+    x[i] = (isph_real)rng_uniform();
+    y[i] = i < NF ? (isph_real)(0.4 + 0.2 * rng_uniform()) : (isph_real)rng_uniform();
+  }
+  for (p = 0; p < 4; p++)
+    for (mode = ISPH_GRID_WALL_ROWS_FLUID; mode <= ISPH_GRID_WALL_ROWS_WET; mode++) {
+      fixture f;
+      long k, need, fluid_need, empty = 0;
+      fixture_make(&f, lo, hi, r, per[p], N, 200L * N, 0);
+      isph_grid_walls(&f.g, NF, (isph_grid_wall_rows)mode, 200L * N);
+      assert_int_equal(isph_grid_build(&f.g, N, x, y, &err), ISPH_OK);
+      total = brute(&f.g, N, x, y, f.g.cell_of, &rows, &cols);
+      ecol = tu_alloc(sizeof(int) * (size_t)total);
+      need = expected_wall_rows(rows, cols, N, NF, mode, erow, ecol);
+      assert_true(need < total);
+      for (i = 0; i <= N; i++) assert_true(f.g.row[i] == erow[i]);
+      for (k = 0; k < need; k++) assert_int_equal(f.g.col[k], ecol[k]);
+      for (i = NF; i < N; i++) empty += f.g.row[i + 1] == f.g.row[i];
+      assert_true(empty > 0 && empty < N - NF); /* walls near the fluid and away from it */
+      fluid_need = f.g.row[NF];
+      fixture_free(&f);
+      /* the pool at its need and one short; the fluid rows one short of theirs */
+      for (k = 0; k < 3; k++) {
+        const long cap = k == 1 ? need - 1 : need, cap_fluid = k == 2 ? fluid_need - 1 : cap;
+        fixture_make(&f, lo, hi, r, per[p], N, cap, 0);
+        isph_grid_walls(&f.g, NF, (isph_grid_wall_rows)mode, cap_fluid);
+        if (k == 0) {
+          assert_int_equal(isph_grid_build(&f.g, N, x, y, &err), ISPH_OK);
+        } else {
+          char text[96];
+          assert_int_equal(isph_grid_build(&f.g, N, x, y, &err), ISPH_E_CAPACITY);
+          assert_int_equal(f.g.n, 0);
+          if (k == 1) snprintf(text, sizeof text, "need %ld > capacity %ld entries", need, cap);
+          else snprintf(text, sizeof text, "the fluid rows need %ld > %ld entries", fluid_need, cap_fluid);
+          assert_non_null(strstr(err.message, text));
+          assert_non_null(strstr(err.message, "capacity.neighbours"));
+          if (k == 1) assert_non_null(strstr(err.message, "capacity.wall_neighbours"));
+        }
+        fixture_free(&f);
+      }
+      tu_free(rows);
+      tu_free(cols);
+      tu_free(ecol);
+    }
+  tu_free(erow);
+}
+
 static void test_particle_pool_overflow(void **state) {
   const isph_real lo[2] = {0, 0}, hi[2] = {1, 1};
   const int none[2] = {0, 0};
@@ -566,6 +646,7 @@ int main(void) {
       cmocka_unit_test(test_lists_one_and_two_cells),
       cmocka_unit_test(test_lists_exact_multiple),
       cmocka_unit_test(test_neighbour_pool_overflow),
+      cmocka_unit_test(test_wall_rows),
       cmocka_unit_test(test_particle_pool_overflow),
       cmocka_unit_test(test_domain),
       cmocka_unit_test(test_arena_count),

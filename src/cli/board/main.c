@@ -123,8 +123,8 @@ static int plan(size_t *bytes, isph_error *err) {
   isph_status st = isph_sim_count(&prm, &nf, &nw, err);
   if (!st) st = isph_sim_bytes(&prm, bytes, err);
   if (st) return report(err);
-  out(1, "cortex-m case %s: %d particles (%d fluid, %d wall), %s, capacity.neighbours %d", isph_bare_case_name,
-      nf + nw, nf, nw, ISPH_REAL_NAME, prm.neighbours);
+  out(1, "cortex-m case %s: %d particles (%d fluid, %d wall), %s, capacity.neighbours %d, capacity.wall_neighbours %d "
+         "(0: from the kernel)", isph_bare_case_name, nf + nw, nf, nw, ISPH_REAL_NAME, prm.neighbours, prm.wall_neighbours);
   out(1, "cortex-m arena %lu bytes (%.1f bytes per particle) of ISPH_BARE_ARENA_BYTES %lu", (unsigned long)*bytes,
       (double)*bytes / (double)(nf + nw), (unsigned long)sizeof arena);
   if (*bytes > sizeof arena) {
@@ -212,8 +212,8 @@ int main(void) {
   out(1, "cortex-m time %.3f s on the board's clock: %.2f ms per step, %.2f us per particle-step, "
          "%ld CG iterations", t1 - t0, 1e3 * (t1 - t0) / (double)steps,
       1e6 * (t1 - t0) / ((double)steps * (double)v.n), v.stats->cg_iterations_total);
-  out(1, "cortex-m neighbour pool high-water %ld of %ld entries (%.1f per particle; capacity.neighbours %d)",
-      pool_max, v.neighbour_pool, (double)pool_max / (double)v.n, prm.neighbours);
+  out(1, "cortex-m neighbour pool high-water %ld of %ld entries (%.1f per particle; %d per fluid and %d per wall "
+         "particle carved)", pool_max, v.neighbour_pool, (double)pool_max / (double)v.n, v.row_fluid, v.row_wall);
   if ((rc = check_ram_state(fp, &err)) != 0) return rc;
   if (o.state && isph_state_write(sim, o.state, &err) != ISPH_OK) return report(&err);
   if (o.state) out(1, "cortex-m state written to %s (semihosting)", o.state);
