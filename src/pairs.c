@@ -66,12 +66,14 @@ static void wall_terms(row_sums *a, isph_real vj, isph_real lf, isph_real gx, is
 static void store(isph_sim *s, int i, const row_sums *a) {
   s->phi[i] = a->phi;
   s->divr[i] = a->divr;
-  s->hwx[i] = a->hx;
-  s->hwy[i] = a->hy;
-  s->gw[4 * i] = a->gxx;
-  s->gw[4 * i + 1] = a->gxy;
-  s->gw[4 * i + 2] = a->gyx;
-  s->gw[4 * i + 3] = a->gyy;
+  if (s->gw) { /* the compact projection's wall ghosts (the exact one has wall unknowns: sim.c) */
+    s->hwx[i] = a->hx;
+    s->hwy[i] = a->hy;
+    s->gw[4 * i] = a->gxx;
+    s->gw[4 * i + 1] = a->gxy;
+    s->gw[4 * i + 2] = a->gyx;
+    s->gw[4 * i + 3] = a->gyy;
+  }
   s->swx[i] = a->sx;
   s->swy[i] = a->sy;
   s->surface[i] = (unsigned char)(a->divr < s->prm.fs_threshold);

@@ -90,9 +90,13 @@ static isph_status carve(isph_sim *s, isph_arena *a, isph_error *err) {
   TAKE(s->divr, n, ALL, "position divergence");
   TAKE(s->ax, nf, FLUID, "acceleration x");
   TAKE(s->ay, nf, FLUID, "acceleration y");
-  TAKE(s->hwx, nf, FLUID, "PPE wall term x");
-  TAKE(s->hwy, nf, FLUID, "PPE wall term y");
-  TAKE(s->gw, 4 * (long)nf, FLUID, "wall pressure-gradient tensor");
+  /* the wall ghosts' sums of the compact PPE (ppe.c) and its corrector
+   * (pgrad.c): the exact projection solves wall pressures instead */
+  if (!exact) {
+    TAKE(s->hwx, nf, FLUID, "PPE wall term x");
+    TAKE(s->hwy, nf, FLUID, "PPE wall term y");
+    TAKE(s->gw, 4 * (long)nf, FLUID, "wall pressure-gradient tensor");
+  }
   TAKE(s->swx, nf, FLUID, "wall kernel-gradient sum x");
   TAKE(s->swy, nf, FLUID, "wall kernel-gradient sum y");
   if (exact) TAKE(s->rhs, n, ALL, "PPE right-hand side");
@@ -106,8 +110,8 @@ static isph_status carve(isph_sim *s, isph_arena *a, isph_error *err) {
   }
   TAKE(s->gpx, nf, FLUID, "pressure gradient x");
   TAKE(s->gpy, nf, FLUID, "pressure gradient y");
-  a->group = ISPH_MODEL_KGC;
-  if (s->prm.pressure_gradient == ISPH_PGRAD_DIFFERENCE_KGC)
+  a->group = ISPH_MODEL_KGC; /* pgrad.c's operator: the compact projection's corrector */
+  if (!exact && s->prm.pressure_gradient == ISPH_PGRAD_DIFFERENCE_KGC)
     TAKE(s->kgc, 4 * (long)nf, FLUID, "kernel-gradient correction");
   a->group = ISPH_MODEL_IMPLICIT_FS;
   if (s->prm.free_surface == ISPH_FS_IMPLICIT) TAKE(s->fsv, 3 * (long)nf, FLUID, "implicit free-surface completion");

@@ -61,11 +61,12 @@ struct isph_sim {
   isph_real *divr;      /* position divergence -sum_j V_j r_ij . grad W_ij [-] */
   /* wall terms (pairs.c), with dr_w = r_w - r_i over the wall neighbours w of i: */
   isph_real *hwx, *hwy; /* H_i = sum_w -2 V_w F_iw dr_w (PPE Neumann term) */
-  isph_real *gw;        /* G_i = sum_w V_w grad_i W_iw (x) dr_w, 4 per particle: xx xy yx yy */
+  isph_real *gw;        /* G_i = sum_w V_w grad_i W_iw (x) dr_w, 4 per particle: xx xy yx yy;
+                         * hwx, hwy and gw carved for the compact projection only */
   isph_real *swx, *swy; /* S_i = sum_w V_w grad_i W_iw */
   isph_real *gpx, *gpy; /* pressure gradient of the last step [Pa/m] (state: restarts need it) */
   isph_real *kgc;       /* L_i = [sum_j V_j grad_i W_ij (x) (r_j - r_i)]^-1, 4 per fluid particle
-                         * (Bonet & Lok 1999), carved for difference_kgc only */
+                         * (Bonet & Lok 1999), carved for difference_kgc with the compact projection only */
   isph_real *fsv;       /* implicit free surface: the virtual part of a truncated support, 3 per fluid
                          * particle: M_i / delta_i (PPE) and (B_full - B_i) n_i / delta_i (gradient),
                          * pairs.c; carved for solver.free_surface = implicit only */
