@@ -299,16 +299,18 @@ static long scan_checked(const isph_grid *g, const blk_run *run, int nr, isph_re
   return pos;
 }
 
-/* A wall row (isph_grid_walls): as scan_checked, the fluid neighbours only
+/* The row of wall particle i (isph_grid_walls), checked against the pool as
+ * scan_checked: the particle itself and its fluid neighbours
  * (ISPH_GRID_WALL_ROWS_FLUID: the walls' Shepard sums read no others), or
- * every neighbour of a wall with a fluid one and none of the others
- * (ISPH_GRID_WALL_ROWS_WET: the exact projection's wall unknowns are the
- * walls with a fluid neighbour; a row without one meets no fluid row). The
- * entries kept are in the order of the full row, so every sum over them
- * is the full row's sum. The dam break's wall rows take 1.2 (fluid) and 4.8
- * (wet) entries per wall particle at most, against 19 for full rows
- * (tests/measured/memory.md). */
-static long scan_wall(const isph_grid *g, const blk_run *run, int nr, isph_real xi, isph_real yi, long pos) {
+ * every neighbour of a wall with a fluid one and the particle alone for the
+ * others (ISPH_GRID_WALL_ROWS_WET: the exact projection's wall unknowns are
+ * the walls with a fluid neighbour; a row without one meets no fluid row).
+ * Every row keeps its own entry (the diagonal slot of a matrix on the
+ * pattern), and the entries kept are in the order of the full row, so every
+ * sum over them is the full row's sum. The dam break's wall rows take 1.2
+ * (fluid) and 4.8 (wet) neighbours per wall particle at most, against 19 in
+ * full rows (tests/measured/memory.md). */
+static long scan_wall(const isph_grid *g, const blk_run *run, int nr, int i, isph_real xi, isph_real yi, long pos) {
   const isph_real r2 = g->radius * g->radius, *xs = g->xs, *ys = g->ys;
   const int fluid_only = g->wall_rows == ISPH_GRID_WALL_ROWS_FLUID;
   const long start = pos;
@@ -319,11 +321,13 @@ static long scan_wall(const isph_grid *g, const blk_run *run, int nr, isph_real 
       const int j = g->sorted[m];
       if (!(dx * dx + dy * dy <= r2)) continue;
       if (j < g->n_fluid) wet = 1;
-      else if (fluid_only) continue;
+      else if (fluid_only && j != i) continue;
       if (pos < g->cap_neighbours) g->col[pos] = j;
       pos++;
     }
-  return wet || fluid_only ? pos : start;
+  if (wet || fluid_only) return pos;
+  if (start < g->cap_neighbours) g->col[start] = i;
+  return start + 1;
 }
 
 /* Rows in particle order, each scanning its block's cells in ascending order
@@ -341,7 +345,7 @@ static long search(isph_grid *g, int n, const isph_real *x, const isph_real *y) 
       last = cell_of[i];
       nr = block_runs(g, last, run, &cand);
     }
-    if (i >= g->n_fluid && g->wall_rows != ISPH_GRID_WALL_ROWS_ALL) pos = scan_wall(g, run, nr, x[i], y[i], pos);
+    if (i >= g->n_fluid && g->wall_rows != ISPH_GRID_WALL_ROWS_ALL) pos = scan_wall(g, run, nr, i, x[i], y[i], pos);
     else if (pos + cand <= g->cap_neighbours) pos = scan(g, run, nr, x[i], y[i], pos);
     else pos = scan_checked(g, run, nr, x[i], y[i], pos);
     if (pos - row[i] > max_row) max_row = pos - row[i];

@@ -26,7 +26,8 @@
 #include "arena.h"
 #include "isph/real.h"
 
-/* What the rows of the wall particles hold (isph_grid_walls). */
+/* What the rows of the wall particles hold (isph_grid_walls); every row
+ * holds its own particle. */
 typedef enum isph_grid_wall_rows {
   ISPH_GRID_WALL_ROWS_ALL = 0,   /* every neighbour, as a fluid row */
   ISPH_GRID_WALL_ROWS_FLUID = 1, /* the fluid neighbours only */

@@ -435,9 +435,9 @@ static void test_neighbour_pool_overflow(void **state) {
 }
 
 /* Wall rows (isph_grid_walls): the particles from nf on are walls; with
- * ISPH_GRID_WALL_ROWS_FLUID a wall row is the full row's fluid entries, with
- * _WET the full row where it has one and empty elsewhere, in the full row's
- * order; fluid rows are full rows. Checked against the brute force on random
+ * ISPH_GRID_WALL_ROWS_FLUID a wall row is the full row's fluid entries and
+ * its own, with _WET the full row where it has a fluid one and its own entry
+ * alone elsewhere, in the full row's order; fluid rows are full rows. Checked against the brute force on random
  * points (a band of fluid in the middle of the box, walls everywhere, so
  * that both kinds of wall row occur) for every periodic combination, then
  * the pool at the exact need and one entry short, and the fluid rows' own
@@ -450,7 +450,7 @@ static long expected_wall_rows(const long *rows, const int *cols, int n, int nf,
     erow[i] = total;
     for (k = rows[i]; k < rows[i + 1]; k++) wet |= cols[k] < nf;
     for (k = rows[i]; k < rows[i + 1]; k++)
-      if (i < nf || (mode == ISPH_GRID_WALL_ROWS_FLUID ? cols[k] < nf : wet)) ecol[total++] = cols[k];
+      if (i < nf || cols[k] == i || (mode == ISPH_GRID_WALL_ROWS_FLUID ? cols[k] < nf : wet)) ecol[total++] = cols[k];
   }
   erow[n] = total;
   return total;
@@ -484,7 +484,7 @@ static void test_wall_rows(void **state) {
       assert_true(need < total);
       for (i = 0; i <= N; i++) assert_true(f.g.row[i] == erow[i]);
       for (k = 0; k < need; k++) assert_int_equal(f.g.col[k], ecol[k]);
-      for (i = NF; i < N; i++) empty += f.g.row[i + 1] == f.g.row[i];
+      for (i = NF; i < N; i++) empty += f.g.row[i + 1] == f.g.row[i] + 1; /* itself alone */
       assert_true(empty > 0 && empty < N - NF); /* walls near the fluid and away from it */
       fluid_need = f.g.row[NF];
       fixture_free(&f);
