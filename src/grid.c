@@ -299,7 +299,8 @@ static long scan_checked(const isph_grid *g, const blk_run *run, int nr, isph_re
   return pos;
 }
 
-/* The row of wall particle i (isph_grid_walls), checked against the pool as
+/* The row of wall particle i (isph_grid_walls), stored as scan does where
+ * every candidate fits (room), else checked against the pool as
  * scan_checked: the particle itself and its fluid neighbours
  * (ISPH_GRID_WALL_ROWS_FLUID: the walls' Shepard sums read no others), or
  * every neighbour of a wall with a fluid one and the particle alone for the
@@ -310,22 +311,29 @@ static long scan_checked(const isph_grid *g, const blk_run *run, int nr, isph_re
  * sum over them is the full row's sum. The dam break's wall rows take 1.2
  * (fluid) and 4.8 (wet) neighbours per wall particle at most, against 19 in
  * full rows (tests/measured/memory.md). */
-static long scan_wall(const isph_grid *g, const blk_run *run, int nr, int i, isph_real xi, isph_real yi, long pos) {
+static long scan_wall(const isph_grid *g, const blk_run *run, int nr, int i, isph_real xi, isph_real yi, long pos,
+                      int room) {
   const isph_real r2 = g->radius * g->radius, *xs = g->xs, *ys = g->ys;
-  const int fluid_only = g->wall_rows == ISPH_GRID_WALL_ROWS_FLUID;
+  const int *sorted = g->sorted, nf = g->n_fluid, keep_walls = g->wall_rows != ISPH_GRID_WALL_ROWS_FLUID;
   const long start = pos;
+  int *col = g->col;
   int k, m, wet = 0;
   for (k = 0; k < nr; k++)
     for (m = run[k].begin; m < run[k].end; m++) {
       const isph_real dx = (xi - xs[m]) + run[k].sx, dy = (yi - ys[m]) + run[k].sy;
-      const int j = g->sorted[m];
-      if (!(dx * dx + dy * dy <= r2)) continue;
-      if (j < g->n_fluid) wet = 1;
-      else if (fluid_only && j != i) continue;
-      if (pos < g->cap_neighbours) g->col[pos] = j;
-      pos++;
+      const int j = sorted[m], in = dx * dx + dy * dy <= r2;
+      if (room) { /* every candidate fits (as scan): stored, counted without a branch */
+        col[pos] = j;
+        wet |= in & (j < nf);
+        pos += in & (keep_walls | (j < nf) | (j == i));
+      } else if (in) {
+        if (j < nf) wet = 1;
+        else if (!keep_walls && j != i) continue;
+        if (pos < g->cap_neighbours) col[pos] = j;
+        pos++;
+      }
     }
-  if (wet || fluid_only) return pos;
+  if (wet || !keep_walls) return pos;
   if (start < g->cap_neighbours) g->col[start] = i;
   return start + 1;
 }
@@ -345,7 +353,8 @@ static long search(isph_grid *g, int n, const isph_real *x, const isph_real *y) 
       last = cell_of[i];
       nr = block_runs(g, last, run, &cand);
     }
-    if (i >= g->n_fluid && g->wall_rows != ISPH_GRID_WALL_ROWS_ALL) pos = scan_wall(g, run, nr, i, x[i], y[i], pos);
+    if (i >= g->n_fluid && g->wall_rows != ISPH_GRID_WALL_ROWS_ALL)
+      pos = scan_wall(g, run, nr, i, x[i], y[i], pos, pos + cand <= g->cap_neighbours);
     else if (pos + cand <= g->cap_neighbours) pos = scan(g, run, nr, x[i], y[i], pos);
     else pos = scan_checked(g, run, nr, x[i], y[i], pos);
     if (pos - row[i] > max_row) max_row = pos - row[i];
