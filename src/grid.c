@@ -308,9 +308,9 @@ static long scan_checked(const isph_grid *g, const blk_run *run, int nr, isph_re
  * the walls with a fluid neighbour; a row without one meets no fluid row).
  * Every row keeps its own entry (the diagonal slot of a matrix on the
  * pattern), and the entries kept are in the order of the full row, so every
- * sum over them is the full row's sum. The dam break's wall rows take 1.2
- * (fluid) and 4.8 (wet) neighbours per wall particle at most, against 19 in
- * full rows (tests/measured/memory.md). */
+ * sum over them is the full row's sum. The dam break's wall rows took 2.4
+ * (compact projection) and 5.6 (exact) entries per wall particle at most,
+ * where full rows hold 19 per particle (tests/measured/memory.md). */
 static long scan_wall(const isph_grid *g, const blk_run *run, int nr, int i, isph_real xi, isph_real yi, long pos,
                       int room) {
   const isph_real r2 = g->radius * g->radius, *xs = g->xs, *ys = g->ys;

@@ -152,17 +152,17 @@ static double mean_neighbours(isph_real radius, isph_real dx) {
 /* The neighbour pool: capacity.neighbours entries per fluid particle and
  * capacity.wall_neighbours per wall particle, where 0 means from the kernel:
  * mean_neighbours plus ISPH_NEIGHBOURS_HEADROOM percent for a fluid particle
- * (28 at the defaults), and a third of that for a wall particle whose row
- * holds its fluid neighbours (the compact projection: the walls' Shepard
- * sums, walls.c; on a flat wall at most 8 entries of the first layer, 3.7 per
- * particle of three layers all wet), two thirds where it holds every
- * neighbour of a wall with a fluid one (the exact projection's wall unknowns:
- * 13 per particle of a channel's three layers all wet). The fluid rows come
+ * (28 at the defaults; the fluid rows took 1.055 mean_neighbours at most, a
+ * strained drop), and a third of that for a wall particle whose row holds
+ * itself and its fluid neighbours (the compact projection: the walls'
+ * Shepard sums, walls.c; 4.7 per particle of a channel's three layers all
+ * wet), two thirds where it holds every neighbour of a wall with a fluid one
+ * (the exact projection's wall unknowns: 13.3 per particle there). The fluid rows come
  * first, so a pair cache of the fluid rows' capacity covers them (the compact
  * projection reads no pair of a wall row); the exact projection's covers
  * the wall rows as well. Sized per row kind, not per particle at the
  * longest row: the dam break needs at most 22.5 entries per fluid particle
- * and 4.8 per wall particle, where 40 per particle of either kind had been
+ * and 5.6 per wall particle, where 40 per particle of either kind had been
  * carved (tests/measured/memory.md). */
 static void capacities(isph_sim *s, isph_real radius) {
   const isph_params *p = &s->prm;

@@ -66,8 +66,8 @@ int cli_info(const cli *c, const isph_params *p, isph_error *err) {
   printf("neighbour pool: %ld entries, %d x %d fluid rows + %d x %d wall rows (a wall row: %s); pair cache: "
          "%ld entries (%s)\n",
          plan.pool, plan.row_fluid, plan.n_fluid, plan.row_wall, plan.n_wall,
-         plan.wall_rows_wet ? "every neighbour of a wall with a fluid one, the exact projection's unknowns"
-                            : "its fluid neighbours",
+         plan.wall_rows_wet ? "all its neighbours where one is fluid, the exact projection's wall unknowns; else itself"
+                            : "itself and its fluid neighbours",
          plan.pairs, plan.wall_rows_wet ? "every row" : "the fluid rows");
   printf("memory plan (one arena):\n");
   for (k = 0; k < plan.narrays; k++)
