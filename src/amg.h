@@ -6,7 +6,10 @@
  * built again from A in every solve (the PPE matrix changes every step),
  * into arrays carved once from the arena with sizes fixed by the largest
  * system (isph_amg_carve). Aggregation runs in index order, every sum in a
- * fixed order, so the preconditioner gives the same bits on every build. */
+ * fixed order, so the preconditioner gives the same bits on every build.
+ * The code: src/amg_carve.c (memory), amg_coarsen.c (aggregates, P, R),
+ * amg_setup.c (Galerkin product, coarsest factor), amg_cycle.c (the V-cycle),
+ * sharing src/amg_build.h. */
 #ifndef ISPH_AMG_H
 #define ISPH_AMG_H
 

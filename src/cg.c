@@ -18,7 +18,7 @@
  * speed.md); w = 1 is symmetric Gauss-Seidel.
  * Rows are swept in index order, columns past n (walls) are left out.
  *
- * AMG (opt->amg, src/amg.c): M^-1 is one smoothed-aggregation V-cycle,
+ * AMG (opt->amg, src/amg.h): M^-1 is one smoothed-aggregation V-cycle,
  * built from A in prepare() (the matrix changes every solve); symmetric
  * positive definite, so the same recurrence applies. Its count does not
  * grow with N (compact PPE of the dam break: 10-11 per step from 4k to 94k

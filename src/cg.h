@@ -15,7 +15,7 @@ typedef struct isph_cg_options {
   isph_real tolerance; /* stop when ||b - A x|| <= tolerance ||b|| */
   int max_iterations;  /* give up after this many iterations (ISPH_E_SOLVER) */
   isph_real ssor_omega; /* 0: Jacobi, M = diag(A); in (0, 2): SSOR with this relaxation factor */
-  isph_amg *amg;        /* not NULL: M^-1 = one AMG V-cycle (src/amg.c), set up from A in each solve */
+  isph_amg *amg;        /* not NULL: M^-1 = one AMG V-cycle (src/amg.h), set up from A in each solve */
 } isph_cg_options;
 
 /* tolerance 1e-8, 1000 iterations, Jacobi (no AMG). */

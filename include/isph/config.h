@@ -92,7 +92,7 @@
 #ifndef ISPH_PLAN_MAX
 #define ISPH_PLAN_MAX 96
 #endif
-/* Levels of the AMG preconditioner (solver.preconditioner = amg, src/amg.c)
+/* Levels of the AMG preconditioner (solver.preconditioner = amg, src/amg.h)
  * at most, the finest included. */
 #ifndef ISPH_AMG_MAX_LEVELS
 #define ISPH_AMG_MAX_LEVELS 10
@@ -164,7 +164,7 @@
 #error "ISPH_RUN_PATH_MAX >= 64, ISPH_RUN_NAME_MAX >= 24 (frame_NNNNNNNN.vtp) and ISPH_RUN_LINE_MAX >= 256 are required"
 #endif
 #if ISPH_AMG_MAX_LEVELS < 1 || ISPH_AMG_MAX_LEVELS > 10 || ISPH_AMG_COARSEST < 1 || ISPH_AMG_PLAN_RATIO < 2
-#error "ISPH_AMG_MAX_LEVELS in [1, 10] (src/amg.c names ten levels), ISPH_AMG_COARSEST >= 1 and ISPH_AMG_PLAN_RATIO >= 2 are required"
+#error "ISPH_AMG_MAX_LEVELS in [1, 10] (src/amg_carve.c names ten levels), ISPH_AMG_COARSEST >= 1 and ISPH_AMG_PLAN_RATIO >= 2 are required"
 #endif
 #if ISPH_PNG_MAX_SIDE < 16 || ISPH_PNG_MAX_SIDE > 16384 || ISPH_WRITER_BUF < 256
 #error "ISPH_PNG_MAX_SIDE in [16, 16384] and ISPH_WRITER_BUF >= 256 are required"

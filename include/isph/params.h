@@ -25,7 +25,7 @@ typedef enum isph_kernel_kind { /* kernel */
 typedef enum isph_preconditioner { /* solver.preconditioner */
   ISPH_PRECOND_JACOBI = 0, /* M = diag(A) */
   ISPH_PRECOND_SSOR = 1,   /* symmetric successive over-relaxation, factor solver.ssor_omega */
-  ISPH_PRECOND_AMG = 2,    /* smoothed-aggregation multigrid V-cycle (src/amg.c), solver.amg_strength */
+  ISPH_PRECOND_AMG = 2,    /* smoothed-aggregation multigrid V-cycle (src/amg.h), solver.amg_strength */
   ISPH_PRECOND_COUNT
 } isph_preconditioner;
 

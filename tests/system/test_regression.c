@@ -33,7 +33,7 @@
  * next output time crossed in equal steps, a little shorter than the limit,
  * from the first step on);
  * the still tank and the Poiseuille channel with the AMG preconditioner
- * (src/amg.c), the default of solver.preconditioner since: the compact PPE
+ * (src/amg.h), the default of solver.preconditioner since: the compact PPE
  * solved to the same tolerance in fewer iterations (over these 20 steps 6.6 /
  * 8.1 CG iterations per step against SSOR's 32.4 / 22.4; float 3.0 / 5.5
  * against 14.7 / 17.4), other bits. The dam break's exact projection has its

@@ -1,4 +1,4 @@
-/* The smoothed-aggregation multigrid preconditioner (src/amg.c) under CG:
+/* The smoothed-aggregation multigrid preconditioner (src/amg.h) under CG:
  * iteration counts flat in the problem size on the 2D Poisson problem and on
  * the dam break's PPE, the V-cycle a symmetric positive definite operator,
  * bit-identical set-ups, the PPE's wall columns and P = 0 rows, the dense
