@@ -56,6 +56,11 @@ typedef struct isph_amg {
   int *r_col;
   isph_real *r_val;
   long nnz_total;     /* matrix entries over all levels of the last set-up */
+  /* level 0's rows with an off-diagonal entry, in index order (NULL: not
+   * carved, every row is swept); the cycle solves the others, decoupled,
+   * exactly: z_i = r_i / a_ii */
+  int *coupled;
+  int n_coupled;
 } isph_amg;
 
 /* Carve the hierarchy for systems of up to `rows` rows and `nnz` entries; a
@@ -63,6 +68,11 @@ typedef struct isph_amg {
  * of at least ISPH_AMG_PLAN_RATIO per level; a set-up that needs more stops
  * the hierarchy there (correct, slower: `truncated`). */
 isph_status isph_amg_carve(isph_amg *m, isph_arena *a, int rows, long nnz, isph_real strength, isph_error *err);
+
+/* Carve the list of coupled rows for systems of up to `rows` rows: with it
+ * the cycle leaves out the rows whose off-diagonal entries are all zero
+ * (the exact projection's rows that are not unknowns, projection_pc.c). */
+isph_status isph_amg_carve_coupled(isph_amg *m, isph_arena *a, int rows, isph_error *err);
 
 /* Build the hierarchy from A (n rows, ncols >= n columns, the columns past n
  * are zeros) and inv_diag = 1 / diag(A) (positive). ISPH_E_ARG when A is

@@ -144,6 +144,8 @@ isph_status isph_amg_carve(isph_amg *m, isph_arena *a, int rows, long nnz, isph_
   m->cap_levels = 0;
   m->levels = 0;
   m->strength = strength;
+  m->coupled = NULL;
+  m->n_coupled = 0;
   if (rows < 0 || nnz < 0)
     return isph_error_set(err, ISPH_E_ARG, "AMG for %d rows and %ld entries (must be >= 0)", rows, nnz);
   levels = plan_levels(m, rows, nnz);
@@ -173,4 +175,14 @@ isph_status isph_amg_carve(isph_amg *m, isph_arena *a, int rows, long nnz, isph_
   if (st) return st;
   m->cap_levels = levels;
   return ISPH_OK;
+}
+
+isph_status isph_amg_carve_coupled(isph_amg *m, isph_arena *a, int rows, isph_error *err) {
+  void *piece;
+  isph_status st;
+  if (rows < 0) return isph_error_set(err, ISPH_E_ARG, "AMG coupled rows for %d rows (must be >= 0)", rows);
+  st = isph_arena_take(a, &piece, (size_t)rows, sizeof(int), "AMG level 0 coupled rows", AMG_KEY, err);
+  m->coupled = (int *)piece;
+  m->n_coupled = 0;
+  return st;
 }

@@ -89,6 +89,62 @@ static void coarsest(const isph_amg *m, const isph_amg_level *L) {
   }
 }
 
+/* Level 0 with the list of coupled rows (isph_amg_carve_coupled): the
+ * smoothing, the residual and the transfers over those rows only, in the
+ * list's order (index order; backward for the post-smoothing sweep). */
+static void gauss_seidel_rows(const isph_amg_level *L, const int *rows, int nr, isph_real *restrict x,
+                              const isph_real *restrict b, int forward) {
+  const long *restrict row = L->A.row;
+  const int *restrict col = L->A.col;
+  const isph_real *restrict val = L->A.val, *restrict inv = L->inv_diag;
+  int q;
+  for (q = 0; q < nr; q++) {
+    const int i = rows[forward ? q : nr - 1 - q];
+    isph_real s = b[i];
+    long k;
+    for (k = row[i]; k < row[i + 1]; k++) s -= val[k] * x[col[k]];
+    x[i] += s * inv[i];
+  }
+}
+
+/* bc = P^T (b - A x) over the coupled rows (the others have no P entries:
+ * no strong neighbour, so no aggregate). */
+static void restrict_rows(const isph_amg_level *L, const int *rows, int nr, int nc, const isph_real *x,
+                          const isph_real *b, isph_real *bc) {
+  int q, i;
+  for (i = 0; i < nc; i++) bc[i] = 0;
+  for (q = 0; q < nr; q++) {
+    const int r = rows[q];
+    isph_real res = b[r];
+    long k;
+    for (k = L->A.row[r]; k < L->A.row[r + 1]; k++) res -= L->A.val[k] * x[L->A.col[k]];
+    for (k = L->p_row[r]; k < L->p_row[r + 1]; k++) bc[L->p_col[k]] += L->p_val[k] * res;
+  }
+}
+
+static void prolong_rows(const isph_amg_level *L, const int *rows, int nr, const isph_real *xc, isph_real *x) {
+  int q;
+  for (q = 0; q < nr; q++) {
+    const int i = rows[q];
+    isph_real s = 0;
+    long k;
+    for (k = L->p_row[i]; k < L->p_row[i + 1]; k++) s += L->p_val[k] * xc[L->p_col[k]];
+    x[i] += s;
+  }
+}
+
+/* x_i = b_i / a_ii on the rows not in the list (decoupled: an exact solve). */
+static void decoupled_rows(const isph_amg_level *L, const int *rows, int nr, isph_real *x, const isph_real *b) {
+  int i, q = 0;
+  for (i = 0; i < L->n; i++) {
+    if (q < nr && rows[q] == i) {
+      q++;
+      continue;
+    }
+    x[i] = b[i] * L->inv_diag[i];
+  }
+}
+
 void isph_amg_apply(isph_amg *m, const isph_real *r, isph_real *z) {
   const int last = m->levels - 1;
   int l, i;
@@ -97,6 +153,11 @@ void isph_amg_apply(isph_amg *m, const isph_real *r, isph_real *z) {
   for (i = 0; i < m->lev[0].A.ncols; i++) z[i] = 0;
   for (l = 0; l < last; l++) { /* down: smooth, restrict */
     isph_amg_level *L = &m->lev[l];
+    if (l == 0 && m->coupled) {
+      gauss_seidel_rows(L, m->coupled, m->n_coupled, L->x, L->b, 1);
+      restrict_rows(L, m->coupled, m->n_coupled, m->lev[1].n, L->x, L->b, m->lev[1].own_b);
+      continue;
+    }
     if (l > 0)
       for (i = 0; i < L->n; i++) L->x[i] = 0;
     gauss_seidel(L, L->x, L->b, 1);
@@ -106,8 +167,14 @@ void isph_amg_apply(isph_amg *m, const isph_real *r, isph_real *z) {
   coarsest(m, &m->lev[last]);
   for (l = last - 1; l >= 0; l--) { /* up: correct, smooth */
     isph_amg_level *L = &m->lev[l];
+    if (l == 0 && m->coupled) {
+      prolong_rows(L, m->coupled, m->n_coupled, m->lev[1].x, L->x);
+      gauss_seidel_rows(L, m->coupled, m->n_coupled, L->x, L->b, 0);
+      continue;
+    }
     prolong(L, m->lev[l + 1].x, L->x);
     gauss_seidel(L, L->x, L->b, 0);
   }
+  if (m->coupled) decoupled_rows(&m->lev[0], m->coupled, m->n_coupled, z, r);
 }
 

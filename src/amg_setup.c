@@ -107,6 +107,18 @@ static void cholesky(isph_amg *m, const isph_amg_level *L) {
 
 /* ---- set-up ----------------------------------------------------------------------- */
 
+/* The rows of A with a nonzero off-diagonal entry, in index order. */
+static void coupled_rows(isph_amg *m, const isph_csr *A) {
+  int i, n = 0;
+  for (i = 0; i < A->n; i++) {
+    long k;
+    for (k = A->row[i]; k < A->row[i + 1]; k++)
+      if (A->col[k] != i && A->val[k] != 0) break;
+    if (k < A->row[i + 1]) m->coupled[n++] = i;
+  }
+  m->n_coupled = n;
+}
+
 isph_status isph_amg_setup(isph_amg *m, const isph_csr *A, const isph_real *inv_diag, isph_error *err) {
   int l = 0;
   if (m->cap_levels == 0 || A->n > m->lev[0].cap)
@@ -119,6 +131,7 @@ isph_status isph_amg_setup(isph_amg *m, const isph_csr *A, const isph_real *inv_
   m->lev[0].inv_diag = inv_diag;
   m->nnz_total = A->row[A->n] - A->row[0];
   m->truncated = 0;
+  if (m->coupled) coupled_rows(m, A);
   while (m->lev[l].n > ISPH_AMG_COARSEST) {
     isph_amg_level *L = &m->lev[l];
     int nc;

@@ -1,7 +1,8 @@
 /* The smoothed-aggregation multigrid preconditioner (src/amg.h) under CG:
  * iteration counts flat in the problem size on the 2D Poisson problem and on
  * the dam break's PPE, the V-cycle a symmetric positive definite operator,
- * bit-identical set-ups, the PPE's wall columns and P = 0 rows, the dense
+ * bit-identical set-ups, the PPE's wall columns and P = 0 rows, the list of
+ * coupled rows (the exact projection's surrogate), the dense
  * coarsest level, a hierarchy stopped at its carving, and the size check. */
 #include <stdarg.h>
 #include <stddef.h>
@@ -279,6 +280,68 @@ static void test_dirichlet_rows(void **state) {
   pb_poisson_free(&p);
 }
 
+/* The exact projection's rows that are not unknowns are decoupled (unit
+ * diagonal, no other entry, none pointing at them): with the list of
+ * coupled rows (isph_amg_carve_coupled) the cycle leaves them out of its
+ * sweeps and solves them exactly, z_i = r_i / a_ii. The cycle stays
+ * symmetric positive definite, and CG takes the count it takes without the
+ * list (measured 10 and 10; every 9th row of m = 64 decoupled). */
+static void test_coupled_rows(void **state) {
+  pb_poisson p;
+  amg_box plain, listed;
+  isph_arena a;
+  isph_error err;
+  isph_real *inv, *u, *v, *mu, *mv, *x;
+  isph_status st;
+  void *buf;
+  double uv, vu, scale;
+  int i, it_plain, it_listed, decoupled = 0;
+  (void)state;
+  pb_poisson_make(&p, 64, 0);
+  for (i = 0; i < p.n; i++) {
+    long k;
+    for (k = p.row[i]; k < p.row[i + 1]; k++) {
+      const int j = p.col[k];
+      if (j == i && i % 9 == 0) p.val[k] = 1;
+      else if (j != i && (i % 9 == 0 || j % 9 == 0)) p.val[k] = 0;
+    }
+    decoupled += i % 9 == 0;
+  }
+  amg_make(&plain, p.ncols, p.row[p.n]);
+  amg_make(&listed, p.ncols, p.row[p.n]);
+  buf = tu_alloc(sizeof(int) * (size_t)p.n + 64);
+  assert_int_equal(isph_arena_init(&a, buf, sizeof(int) * (size_t)p.n + 64, &err), ISPH_OK);
+  assert_int_equal(isph_amg_carve_coupled(&listed.m, &a, p.n, &err), ISPH_OK);
+  inv = zeros(p.n);
+  for (i = 0; i < p.n; i++) inv[i] = i % 9 == 0 ? 1 : ISPH_R(0.25);
+  assert_int_equal(isph_amg_setup(&listed.m, &p.A, inv, &err), ISPH_OK);
+  assert_int_equal(listed.m.n_coupled, p.n - decoupled);
+  u = zeros(p.ncols), v = zeros(p.ncols), mu = zeros(p.ncols), mv = zeros(p.ncols);
+  fill(u, p.n, 5), fill(v, p.n, 13);
+  isph_amg_apply(&listed.m, u, mu);
+  isph_amg_apply(&listed.m, v, mv);
+  uv = dot(mu, v, p.n);
+  vu = dot(u, mv, p.n);
+  scale = sqrt(dot(mu, mu, p.n) * dot(v, v, p.n));
+  check_le(fabs(uv - vu) / scale, 100 * EPS, "coupled rows: |(Mu, v) - (u, Mv)| / (|Mu| |v|)");
+  assert_true(dot(mu, u, p.n) > 0);
+  for (i = 0; i < p.n; i += 9) assert_true(mu[i] == u[i]); /* r_i / a_ii, a_ii = 1 */
+  x = zeros(p.ncols);
+  it_plain = solve(&p, &plain.m, 0, x, &st);
+  assert_int_equal(st, ISPH_OK);
+  memset(x, 0, sizeof(isph_real) * (size_t)p.ncols);
+  it_listed = solve(&p, &listed.m, 0, x, &st);
+  assert_int_equal(st, ISPH_OK);
+  print_message("m = 64, every 9th row decoupled: %d iterations without the list, %d with it\n", it_plain,
+                it_listed);
+  check_le(true_residual(&p.A, p.b, x), (double)TOL + 2 * EPS * kappa(64), "true residual with the list");
+  check_le(fabs((double)(it_listed - it_plain)), 1, "|count with the list - count without|");
+  tu_free(inv), tu_free(u), tu_free(v), tu_free(mu), tu_free(mv), tu_free(x), tu_free(buf);
+  tu_free(plain.buf);
+  tu_free(listed.buf);
+  pb_poisson_free(&p);
+}
+
 /* A system of at most ISPH_AMG_COARSEST rows is its own coarsest level: the
  * cycle is the Cholesky solve, so CG stops after one iteration. */
 static void test_dense_only(void **state) {
@@ -394,7 +457,7 @@ int main(void) {
       cmocka_unit_test(test_deterministic),  cmocka_unit_test(test_wall_columns),
       cmocka_unit_test(test_dirichlet_rows), cmocka_unit_test(test_dense_only),
       cmocka_unit_test(test_truncated),      cmocka_unit_test(test_too_large),
-      cmocka_unit_test(test_dambreak_flat),
+      cmocka_unit_test(test_coupled_rows),   cmocka_unit_test(test_dambreak_flat),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
