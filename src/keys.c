@@ -160,8 +160,9 @@ static const isph_key keys[] = {
     REAL("solver.tolerance", cg_tolerance, 1e-8, 1e-14, 0.1, "-", "CG relative residual"),
     INT("solver.max_iterations", cg_max_iterations, 2000, 1, 1000000, "-", "CG iteration cap"),
     ENUM("solver.preconditioner", preconditioner, ISPH_PRECOND_AMG, CHOICES3(PRECOND_NAMES),
-         "CG preconditioner of the compact PPE: the diagonal, symmetric successive over-relaxation (src/cg.c), "
-         "or a smoothed-aggregation multigrid V-cycle (src/amg.h)"),
+         "CG preconditioner of the pressure solve: the diagonal, symmetric successive over-relaxation (src/cg.c), "
+         "or a smoothed-aggregation multigrid V-cycle (src/amg.h); the exact projection's SSOR and AMG work on its "
+         "compact surrogate (src/projection_pc.c)"),
     REAL("solver.ssor_omega", ssor_omega, 1.7, 0.1, 1.99, "-", "relaxation factor of the SSOR preconditioner"),
     REAL("solver.amg_strength", amg_strength, 0.08, 0, 0.9, "-",
          "AMG strength threshold theta: a_ij couples i and j when a_ij^2 > theta^2 a_ii a_jj"),

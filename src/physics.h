@@ -61,6 +61,12 @@ int isph_ppe_culprit(const isph_sim *s, const char **how);
  * into ax, ay. */
 isph_status isph_projection_solve(isph_sim *s, isph_real dt, isph_error *err);
 void isph_projection_accel(isph_sim *s);
+/* src/projection_pc.c: the preconditioner of its CG (solver.preconditioner):
+ * set up from the step's unknowns, pair factors and diagonal (the
+ * surrogate's diagonal goes into the own slots of s->mat, its inverse into
+ * s->cg.inv_diag), then z = M^-1 r. */
+isph_status isph_projection_pc_setup(isph_sim *s, isph_error *err);
+void isph_projection_pc_apply(isph_sim *s, const isph_real *r, isph_real *z);
 
 /* src/pgrad.c: u^{n+1} = u* - dt grad(P)/rho with the chosen operator,
  * then x^{n+1} = x^n + dt u^{n+1} (u^{n+1} / eta in a porous zone). */

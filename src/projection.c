@@ -19,7 +19,12 @@
  * and the step's change of KE + PE (gravity in u*) is
  *   dE = dt^2 <p, V (L - D G) p> - dt^2 / 2 sum m |G p - g|^2
  * for a Laplacian L; with L = D G exactly it can only fall. K is applied
- * without being stored (two passes over the pairs). A compact Laplacian
+ * without being stored (two passes over the pairs), in a CG preconditioned
+ * as solver.preconditioner says (projection_pc.c: by default one AMG
+ * V-cycle on the compact Laplacian that K + eps A approximates, about 40
+ * iterations per step at any size; Jacobi's count grows like sqrt(N)).
+ * The preconditioner changes the iterates within the tolerance, never the
+ * operator. A compact Laplacian
  * eps A (ppe.c's form, over the same unknowns, zero flux to the particles
  * that are not unknowns) is added: K + eps A is definite (K alone leaves the
  * checkerboard modes of a lattice undetermined) and, being larger than K,
@@ -112,7 +117,7 @@ static void row_sums(isph_sim *s, isph_real eps) {
       sx += vj * gx;
       sy += vj * gy;
       if (j < s->n_fluid) kd += vj / s->rho[j] * (gx * gx + gy * gy);
-      ad += s->mat[k];
+      ad -= s->mat[k]; /* mat holds -V_r a_rj */
     }
     s->psx[r] = sx;
     s->psy[r] = sy;
@@ -162,17 +167,18 @@ typedef struct op_ctx {
 } op_ctx;
 
 /* (A x)_r, the compact Laplacian of ppe.c over the unknowns (zero flux to the
- * others): V_r sum_j a_rj (x_r - x_j), the pair factors V_r a_rj in s->mat
- * (pair_factors). */
+ * others): V_r sum_j a_rj (x_r - x_j), the pair factors as -V_r a_rj in
+ * s->mat (pair_factors), the matrix's off-diagonal entries; the own slot
+ * (x_r - x_r = 0) may hold the preconditioner's diagonal (projection_pc.c). */
 static isph_real compact(const isph_sim *s, int r, const isph_real *x) {
   const isph_grid *g = &s->grid;
   isph_real a = 0;
   long k;
-  for (k = g->row[r]; k < g->row[r + 1]; k++) a += s->mat[k] * (x[r] - x[g->col[k]]);
+  for (k = g->row[r]; k < g->row[r + 1]; k++) a += s->mat[k] * (x[g->col[k]] - x[r]);
   return a;
 }
 
-/* V_r a_rj = -2 V_r V_j (2 / (rho_r + rho_j)) F_rj for unknown pairs, 0 otherwise. */
+/* -V_r a_rj = 2 V_r V_j (2 / (rho_r + rho_j)) F_rj (F_rj < 0) for unknown pairs, 0 otherwise. */
 static void pair_factors(isph_sim *s) {
   const isph_grid *g = &s->grid;
   int r;
@@ -181,7 +187,7 @@ static void pair_factors(isph_sim *s) {
     for (k = g->row[r]; k < g->row[r + 1]; k++) {
       int j = g->col[k];
       s->mat[k] = j != r && s->pact[r] && s->pact[j]
-                      ? -2 * vol(s, r) * vol(s, j) * (2 / (s->rho[r] + s->rho[j])) * s->plf[k]
+                      ? 2 * vol(s, r) * vol(s, j) * (2 / (s->rho[r] + s->rho[j])) * s->plf[k]
                       : 0;
     }
   }
@@ -210,13 +216,15 @@ static isph_real dot(const isph_real *a, const isph_real *b, int n) {
   return t;
 }
 
-/* Preconditioned CG on the masked operator. */
+/* Preconditioned CG on the masked operator (Saad alg. 9.1), M from
+ * solver.preconditioner (projection_pc.c). */
 static isph_status pcg(const op_ctx *o, const isph_real *b, isph_real *x, int *its, isph_real *resid,
                        isph_error *err) {
   isph_sim *s = o->s;
   isph_cg_work *w = &s->cg;
   int n = s->n, i, it = 0;
   isph_real bb = dot(b, b, n), rz, rr, tol = s->prm.cg_tolerance;
+  isph_status st;
   if (tol < (isph_real)(100 * ISPH_REAL_EPS)) tol = (isph_real)(100 * ISPH_REAL_EPS);
   *its = 0;
   *resid = 0;
@@ -228,18 +236,18 @@ static isph_status pcg(const op_ctx *o, const isph_real *b, isph_real *x, int *i
     for (i = 0; i < n; i++) x[i] = 0;
     return ISPH_OK;
   }
-  for (i = 0; i < n; i++) {
+  for (i = 0; i < n; i++)
     if (!s->pact[i]) x[i] = 0;
-    w->inv_diag[i] = s->pact[i] && s->pdiag[i] > 0 ? 1 / s->pdiag[i] : 1;
-  }
+  st = isph_projection_pc_setup(s, err);
+  if (st) return st;
   apply(o, x, w->q);
   rz = rr = 0;
   for (i = 0; i < n; i++) {
     w->r[i] = b[i] - w->q[i];
     rr += w->r[i] * w->r[i];
   }
+  isph_projection_pc_apply(s, w->r, w->z); /* z = M^-1 r (projection_pc.c) */
   for (i = 0; i < n; i++) {
-    w->z[i] = w->inv_diag[i] * w->r[i]; /* Jacobi: M = diag(K + eps A) */
     w->p[i] = w->z[i];
     rz += w->r[i] * w->z[i];
   }
@@ -265,10 +273,8 @@ static isph_status pcg(const op_ctx *o, const isph_real *b, isph_real *x, int *i
       w->r[i] -= alpha * w->q[i];
       rr += w->r[i] * w->r[i];
     }
-    for (i = 0; i < n; i++) {
-      w->z[i] = w->inv_diag[i] * w->r[i];
-      rz1 += w->r[i] * w->z[i];
-    }
+    isph_projection_pc_apply(s, w->r, w->z);
+    for (i = 0; i < n; i++) rz1 += w->r[i] * w->z[i];
     it++;
     if (!isph_finite(rr))
       return isph_error_set(err, ISPH_E_SOLVER, "CG: NaN or infinity in the residual in iteration %d", it);

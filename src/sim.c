@@ -113,11 +113,13 @@ static isph_status carve(isph_sim *s, isph_arena *a, isph_error *err) {
   TAKE(s->mat, np, "PPE matrix values");
   st = isph_cg_carve(&s->cg, a, n, err);
   if (st) return st;
-  /* the multigrid hierarchy of the compact PPE (nf rows; the exact
-   * projection's CG is Jacobi-preconditioned, projection.c) */
+  /* the multigrid hierarchy: the compact PPE's (nf rows), or that of the
+   * exact projection's surrogate (n rows, projection_pc.c) */
   a->group = ISPH_MODEL_AMG;
-  if (s->prm.projection == ISPH_PROJ_COMPACT && s->prm.preconditioner == ISPH_PRECOND_AMG)
-    st = isph_amg_carve(&s->amg, a, nf, np, s->prm.amg_strength, err);
+  if (s->prm.preconditioner == ISPH_PRECOND_AMG)
+    st = isph_amg_carve(&s->amg, a, s->prm.projection == ISPH_PROJ_EXACT ? n : nf, np, s->prm.amg_strength, err);
+  if (st == ISPH_OK && s->prm.preconditioner == ISPH_PRECOND_AMG && s->prm.projection == ISPH_PROJ_EXACT)
+    st = isph_amg_carve_coupled(&s->amg, a, n, err);
   a->group = ISPH_MODEL_CORE;
   if (st) return st;
   return isph_grid_carve(&s->grid, a, n, np, err);

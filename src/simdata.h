@@ -76,7 +76,7 @@ struct isph_sim {
   isph_real *plf;       /* (r_ij . grad_i W_ij) / (r_ij^2 + eps^2) <= 0 */
   isph_real *mat;       /* PPE matrix values */
   isph_cg_work cg;
-  isph_amg amg; /* carved for the compact PPE with solver.preconditioner = amg only */
+  isph_amg amg; /* carved with solver.preconditioner = amg only (either projection) */
   /* time */
   double t;       /* [s] */
   isph_real dt;   /* last step [s] */

@@ -65,7 +65,7 @@ typedef enum isph_model {
   ISPH_MODEL_CORE,        /* the single-fluid ISPH core */
   ISPH_MODEL_KGC,         /* the kernel-gradient correction of solver.pressure_gradient = difference_kgc */
   ISPH_MODEL_IMPLICIT_FS, /* the completion of solver.free_surface = implicit */
-  ISPH_MODEL_AMG,         /* the multigrid hierarchy of solver.preconditioner = amg (compact PPE) */
+  ISPH_MODEL_AMG,         /* the multigrid hierarchy of solver.preconditioner = amg */
   ISPH_MODEL_SCALAR,      /* two fluids: the concentration */
   ISPH_MODEL_SPS,         /* SPS turbulence */
   ISPH_MODEL_POROUS,      /* porous media */

@@ -1,23 +1,22 @@
 /* The dam-break speed benchmark (make bench-dambreak): the CG preconditioners
- * of the compact PPE (src/ppe.c) on the dry-bed dam break of
- * cases/dam_break.case at several resolutions, the geometry rescaled with dx
- * as in make tradeoff (walls three layers thick), each run for a fixed
- * simulated time with each preconditioner asked for, in the same process.
- * The case itself runs the exact projection (src/projection.c, its own
- * Jacobi-preconditioned CG on a matrix-free operator), which none of these
- * preconditioners reaches: every run here sets solver.projection = compact.
+ * of both projections on the dry-bed dam break of cases/dam_break.case at
+ * several resolutions, the geometry rescaled with dx as in make tradeoff
+ * (walls three layers thick), each run for a fixed simulated time with each
+ * preconditioner asked for, in the same process. First the compact PPE
+ * (src/ppe.c; solver.projection = compact, preconditioners --pc), then the
+ * case's own scheme, the exact projection (src/projection.c; preconditioners
+ * --exact-pc, rows "x-amg", "x-ssor", "x-jacobi"; --exact 0 leaves them out),
+ * the scheme that make run runs.
  * Prints per run the particles, the steps, the mean CG iterations per step,
  * the wall time per simulated second, the time per particle-step and the
- * arena bytes per particle; then, per resolution, the ratio of the baseline's
- * (the last preconditioner listed) wall time to each other's. For an AMG run
- * also the hierarchy of the last step and the cost of one set-up and one
- * V-cycle on its matrix (median of 7 repetitions). Last, per resolution, the
- * case's own scheme (precond "exact": solver.projection = exact, its CG
- * Jacobi-preconditioned whatever solver.preconditioner says) with its
- * iterations per step, the scheme that make run runs; --exact 0 leaves it out.
+ * arena bytes per particle; then, per resolution and projection, the ratio
+ * of the baseline's (the last preconditioner listed) wall time to each
+ * other's. For an AMG run also the hierarchy of the last step and the cost
+ * of one set-up and one V-cycle on its matrix (median of 7 repetitions).
  *
  *   dambreak_bench [--sizes 40,105,210] [--until 0.25,0.05,0.01] [--steps N]
- *                  [--pc amg,ssor] [--exact 1] [--set KEY=VALUE]... [--restart FILE]
+ *                  [--pc amg,ssor] [--exact 1] [--exact-pc amg,jacobi]
+ *                  [--set KEY=VALUE]... [--restart FILE]
  *
  * --sizes: particles across the column (a = 0.146 m); --until: simulated
  * time per size (the last one repeats); --steps: a fixed step count instead;
@@ -37,13 +36,13 @@
 #define MAX_SETS 48
 #define SET_LEN 160
 #define COLUMN 0.146 /* a [m] */
-#define PC_EXACT (-1) /* the exact projection (src/projection.c) in place of a preconditioner */
+#define PC_EXACT 16 /* added to a preconditioner: the exact projection (src/projection.c) */
 
 typedef struct bench_args {
-  int nsizes, npcs, nsets, steps, exact;
+  int nsizes, npcs, nxpcs, nsets, steps, exact;
   int sizes[MAX_SIZES];
   double until[MAX_SIZES];
-  int pcs[MAX_PCS];
+  int pcs[MAX_PCS], xpcs[MAX_PCS];
   const char *sets[MAX_SETS];
   const char *restart;
 } bench_args;
@@ -53,9 +52,12 @@ typedef struct run_result {
   long steps, iterations;
 } run_result;
 
-/* solver.preconditioner's name of value k (src/keys.c). */
+/* solver.preconditioner's name of value k (src/keys.c), "x-" before it for the exact projection. */
 static const char *pc_name(int k) {
-  return k == PC_EXACT ? "exact" : isph_params_choice(ISPH_CHOICE_PRECONDITIONER, k);
+  static char names[ISPH_PRECOND_COUNT][16];
+  if (k < PC_EXACT) return isph_params_choice(ISPH_CHOICE_PRECONDITIONER, k);
+  snprintf(names[k - PC_EXACT], sizeof names[0], "x-%s", isph_params_choice(ISPH_CHOICE_PRECONDITIONER, k - PC_EXACT));
+  return names[k - PC_EXACT];
 }
 
 static int pc_index(const char *name) {
@@ -79,8 +81,24 @@ static int parse_list(const char *s, double *out, int max) {
 
 static int usage(void) {
   fprintf(stderr, "usage: dambreak_bench [--sizes 40,105,210] [--until 0.25,0.05,0.01] [--steps N] "
-                  "[--pc amg,ssor] [--exact 1] [--set KEY=VALUE]... [--restart FILE]\n");
+                  "[--pc amg,ssor] [--exact 1] [--exact-pc amg,jacobi] [--set KEY=VALUE]... [--restart FILE]\n");
   return 2;
+}
+
+/* A comma-separated list of preconditioner names into pcs (offset added); its length, -1 if bad. */
+static int parse_pcs(const char *s, int *pcs, int offset) {
+  char name[16];
+  int n = 0;
+  while (*s && n < MAX_PCS) {
+    size_t len = strcspn(s, ",");
+    if (len >= sizeof name) return -1;
+    memcpy(name, s, len);
+    name[len] = 0;
+    if ((pcs[n] = pc_index(name)) < 0) return -1;
+    pcs[n++] += offset;
+    s += len + (s[len] == ',');
+  }
+  return n;
 }
 
 static int parse(int argc, char **argv, bench_args *b) {
@@ -93,6 +111,8 @@ static int parse(int argc, char **argv, bench_args *b) {
   b->npcs = 2;
   b->pcs[0] = ISPH_PRECOND_AMG, b->pcs[1] = ISPH_PRECOND_SSOR;
   b->exact = 1;
+  b->nxpcs = 2;
+  b->xpcs[0] = PC_EXACT + ISPH_PRECOND_AMG, b->xpcs[1] = PC_EXACT + ISPH_PRECOND_JACOBI;
   for (i = 1; i < argc; i++) {
     const char *a = argv[i], *val = i + 1 < argc ? argv[i + 1] : NULL;
     if (!val) return usage();
@@ -112,17 +132,9 @@ static int parse(int argc, char **argv, bench_args *b) {
     } else if (!strcmp(a, "--exact")) {
       b->exact = atoi(val);
     } else if (!strcmp(a, "--pc")) {
-      char name[16];
-      const char *s = val;
-      b->npcs = 0;
-      while (*s && b->npcs < MAX_PCS) {
-        size_t len = strcspn(s, ",");
-        if (len >= sizeof name) return usage();
-        memcpy(name, s, len);
-        name[len] = 0;
-        if ((b->pcs[b->npcs++] = pc_index(name)) < 0) return usage();
-        s += len + (s[len] == ',');
-      }
+      if ((b->npcs = parse_pcs(val, b->pcs, 0)) <= 0) return usage();
+    } else if (!strcmp(a, "--exact-pc")) {
+      if ((b->nxpcs = parse_pcs(val, b->xpcs, PC_EXACT)) <= 0) return usage();
     } else if (!strcmp(a, "--set")) {
       if (b->nsets == MAX_SETS) return usage();
       b->sets[b->nsets++] = val;
@@ -147,12 +159,8 @@ static int overrides(const bench_args *b, int across, int pc, char sets[][SET_LE
   snprintf(sets[k++], SET_LEN, "wall.1=%.17g %.17g %.17g 0", -w, -w, tank + w);
   snprintf(sets[k++], SET_LEN, "wall.2=%.17g 0 0 0.40", -w);
   snprintf(sets[k++], SET_LEN, "wall.3=%.17g 0 %.17g 0.40", tank, tank + w);
-  if (pc == PC_EXACT) {
-    snprintf(sets[k++], SET_LEN, "solver.projection=exact");
-  } else {
-    snprintf(sets[k++], SET_LEN, "solver.projection=compact");
-    snprintf(sets[k++], SET_LEN, "solver.preconditioner=%s", pc_name(pc));
-  }
+  snprintf(sets[k++], SET_LEN, "solver.projection=%s", pc >= PC_EXACT ? "exact" : "compact");
+  snprintf(sets[k++], SET_LEN, "solver.preconditioner=%s", pc_name(pc % PC_EXACT));
   for (i = 0; i < b->nsets; i++) snprintf(sets[k++], SET_LEN, "%s", b->sets[i]);
   return k;
 }
@@ -163,13 +171,14 @@ static int cmp(const void *x, const void *y) {
 }
 
 /* The AMG hierarchy of the last step, and one set-up and one V-cycle on its
- * matrix timed (median of 7). */
+ * matrix (the compact PPE's, or the exact projection's surrogate on every
+ * particle) timed (median of 7). */
 static void amg_report(isph_sim *s) {
   isph_csr A;
   isph_error err;
   double ts[7], tv[7];
   int r, l;
-  A.n = s->n_fluid;
+  A.n = s->prm.projection == ISPH_PROJ_EXACT ? s->n : s->n_fluid;
   A.ncols = s->n;
   A.row = s->grid.row;
   A.col = s->grid.col;
@@ -234,35 +243,41 @@ static int run(const bench_args *b, int size, int pc, run_result *res) {
   res->steps = s->step - step0;
   res->iterations = s->stats.cg_iterations_total - it0;
   res->sim_time = s->t - t_start;
-  printf("a/%-4d %8d %7d %-7s %7.4f %6ld %8.2f %9.2f %10.1f %9.3f %8.0f\n", size, s->n, s->n_fluid, pc_name(pc),
+  printf("a/%-4d %8d %7d %-8s %7.4f %6ld %8.2f %9.2f %10.1f %9.3f %8.0f\n", size, s->n, s->n_fluid, pc_name(pc),
          res->sim_time, res->steps, res->wall, (double)res->iterations / (double)res->steps,
          res->wall / res->sim_time, 1e6 * res->wall / ((double)s->n * (double)res->steps),
          (double)bytes / s->n);
-  if (pc == ISPH_PRECOND_AMG) amg_report(s);
+  if (pc % PC_EXACT == ISPH_PRECOND_AMG) amg_report(s);
   fflush(stdout);
   tu_sim_free(s);
   return 0;
 }
 
+/* One run per preconditioner of the list, then the baseline's (the last) ratios to the others. */
+static int runs(const bench_args *b, int size, const int *pcs, int npcs) {
+  run_result res[MAX_PCS];
+  int k;
+  for (k = 0; k < npcs; k++)
+    if (run(b, size, pcs[k], &res[k])) return 1;
+  for (k = 0; k + 1 < npcs; k++)
+    printf("a/%-4d %s / %s: wall %.3f, per simulated second %.3f, CG iterations %.3f\n", size,
+           pc_name(pcs[npcs - 1]), pc_name(pcs[k]), res[npcs - 1].wall / res[k].wall,
+           (res[npcs - 1].wall / res[npcs - 1].sim_time) / (res[k].wall / res[k].sim_time),
+           ((double)res[npcs - 1].iterations / res[npcs - 1].steps) / ((double)res[k].iterations / res[k].steps));
+  return 0;
+}
+
 int main(int argc, char **argv) {
   bench_args b;
-  int i, k;
+  int i;
   if (parse(argc, argv, &b)) return 2;
-  printf("dam break of cases/dam_break.case, geometry rescaled with dx, solver.projection = compact: the CG\n"
-         "preconditioners of the compact PPE; 'exact': the case's exact projection, its own Jacobi CG\n");
-  printf("%-6s %8s %7s %-7s %7s %6s %8s %9s %10s %9s %8s\n", "size", "parts", "fluid", "precond", "sim_s", "steps",
+  printf("dam break of cases/dam_break.case, geometry rescaled with dx: the CG preconditioners of the compact\n"
+         "PPE (solver.projection = compact), then 'x-': those of the case's exact projection\n");
+  printf("%-6s %8s %7s %-8s %7s %6s %8s %9s %10s %9s %8s\n", "size", "parts", "fluid", "precond", "sim_s", "steps",
          "wall_s", "cg/step", "wall/sim_s", "us/pt-st", "B/part");
   for (i = 0; i < b.nsizes; i++) {
-    run_result res[MAX_PCS];
-    for (k = 0; k < b.npcs; k++)
-      if (run(&b, b.sizes[i], b.pcs[k], &res[k])) return 1;
-    for (k = 0; k + 1 < b.npcs; k++)
-      printf("a/%-4d %s / %s: wall %.3f, per simulated second %.3f, CG iterations %.3f\n", b.sizes[i],
-             pc_name(b.pcs[b.npcs - 1]), pc_name(b.pcs[k]), res[b.npcs - 1].wall / res[k].wall,
-             (res[b.npcs - 1].wall / res[b.npcs - 1].sim_time) / (res[k].wall / res[k].sim_time),
-             ((double)res[b.npcs - 1].iterations / res[b.npcs - 1].steps) /
-                 ((double)res[k].iterations / res[k].steps));
-    if (b.exact && run(&b, b.sizes[i], PC_EXACT, &res[0])) return 1;
+    if (runs(&b, b.sizes[i], b.pcs, b.npcs)) return 1;
+    if (b.exact && runs(&b, b.sizes[i], b.xpcs, b.nxpcs)) return 1;
   }
   return 0;
 }

@@ -36,13 +36,18 @@
  * (src/amg.h), the default of solver.preconditioner since: the compact PPE
  * solved to the same tolerance in fewer iterations (over these 20 steps 6.6 /
  * 8.1 CG iterations per step against SSOR's 32.4 / 22.4; float 3.0 / 5.5
- * against 14.7 / 17.4), other bits. The dam break's exact projection has its
- * own Jacobi CG (projection.c): the same bits. */
+ * against 14.7 / 17.4), other bits. The dam break's exact projection had its
+ * own Jacobi CG then (projection.c): the same bits; it changed with that CG
+ * preconditioned by AMG on the compact surrogate (projection_pc.c, the
+ * default solver.preconditioner = amg applying to it since): the same
+ * system solved to the same tolerance in fewer iterations (over these 20
+ * steps 38.2 CG iterations per step against Jacobi's 78.9; float 22.5
+ * against 55.3), other bits. */
 #if ISPH_REAL_FLOAT
-static const uint64_t golden[REGRESS_NCASES] = {UINT64_C(0x18809b3a5420d2b0), UINT64_C(0x00c29819deca79aa),
+static const uint64_t golden[REGRESS_NCASES] = {UINT64_C(0x18809b3a5420d2b0), UINT64_C(0x46d1c7c2827e4abd),
                                                 UINT64_C(0xc285467e46e5e1d6)};
 #else
-static const uint64_t golden[REGRESS_NCASES] = {UINT64_C(0xecc25263d8e7bb4d), UINT64_C(0xa7b49d3ed907f33d),
+static const uint64_t golden[REGRESS_NCASES] = {UINT64_C(0xecc25263d8e7bb4d), UINT64_C(0xa6293264085e8689),
                                                 UINT64_C(0x46a9a93e69b44f10)};
 #endif
 
