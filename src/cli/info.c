@@ -35,16 +35,26 @@ static const char *auto_text(double mean) {
   return text;
 }
 
-/* Bytes per particle by what sizes them, the AMG hierarchy (its fluid rows) apart. */
+/* The AMG hierarchy's bytes among those sized by `sized` (its rows: the
+ * fluid ones under the compact PPE, every particle under the exact projection). */
+static size_t amg_bytes(const isph_plan *pl, isph_plan_sizing sized) {
+  size_t b = 0;
+  int k;
+  for (k = 0; k < pl->narrays; k++)
+    if (pl->array[k].model == ISPH_MODEL_AMG && pl->array[k].sized == sized) b += pl->array[k].bytes;
+  return b;
+}
+
+/* Bytes per particle by what sizes them, the AMG hierarchy apart. */
 static void split_line(const isph_plan *pl, int n) {
   const double per = 1.0 / (double)(n > 0 ? n : 1);
-  const size_t amg = pl->model[ISPH_MODEL_AMG].bytes;
+  const size_t amg_f = amg_bytes(pl, ISPH_PLAN_FLUID), amg_p = amg_bytes(pl, ISPH_PLAN_PARTICLES);
   printf("per particle: neighbour pool %.1f, pair cache %.1f, particle arrays %.1f, fluid arrays %.1f, wall "
          "arrays %.1f, AMG %.1f, cells %.1f, fixed %.1f bytes\n",
          per * (double)pl->sized[ISPH_PLAN_POOL], per * (double)pl->sized[ISPH_PLAN_PAIRS],
-         per * (double)pl->sized[ISPH_PLAN_PARTICLES], per * (double)(pl->sized[ISPH_PLAN_FLUID] - amg),
-         per * (double)pl->sized[ISPH_PLAN_WALLS], per * (double)amg, per * (double)pl->sized[ISPH_PLAN_CELLS],
-         per * (double)pl->sized[ISPH_PLAN_FIXED]);
+         per * (double)(pl->sized[ISPH_PLAN_PARTICLES] - amg_p), per * (double)(pl->sized[ISPH_PLAN_FLUID] - amg_f),
+         per * (double)pl->sized[ISPH_PLAN_WALLS], per * (double)(amg_f + amg_p),
+         per * (double)pl->sized[ISPH_PLAN_CELLS], per * (double)pl->sized[ISPH_PLAN_FIXED]);
 }
 
 int cli_info(const cli *c, const isph_params *p, isph_error *err) {
