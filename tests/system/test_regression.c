@@ -42,12 +42,15 @@
  * default solver.preconditioner = amg applying to it since): the same
  * system solved to the same tolerance in fewer iterations (over these 20
  * steps 38.2 CG iterations per step against Jacobi's 78.9; float 22.5
- * against 55.3), other bits. */
+ * against 55.3), other bits; and again with its case's time-step factors
+ * (cases/dam_break.case: time.cfl 0.4, time.pressure_factor 0.5, from the
+ * exact projection's measured stability bound, tests/measured/speed.md):
+ * longer steps. */
 #if ISPH_REAL_FLOAT
-static const uint64_t golden[REGRESS_NCASES] = {UINT64_C(0x18809b3a5420d2b0), UINT64_C(0x46d1c7c2827e4abd),
+static const uint64_t golden[REGRESS_NCASES] = {UINT64_C(0x18809b3a5420d2b0), UINT64_C(0x658b22c280a9c531),
                                                 UINT64_C(0xc285467e46e5e1d6)};
 #else
-static const uint64_t golden[REGRESS_NCASES] = {UINT64_C(0xecc25263d8e7bb4d), UINT64_C(0xa6293264085e8689),
+static const uint64_t golden[REGRESS_NCASES] = {UINT64_C(0xecc25263d8e7bb4d), UINT64_C(0xfde4dd814c7533a4),
                                                 UINT64_C(0x46a9a93e69b44f10)};
 #endif
 
