@@ -160,8 +160,9 @@ static const isph_key keys[] = {
     REAL("solver.tolerance", cg_tolerance, 1e-8, 1e-14, 0.1, "-", "CG relative residual"),
     INT("solver.max_iterations", cg_max_iterations, 2000, 1, 1000000, "-", "CG iteration cap"),
     ENUM("solver.preconditioner", preconditioner, ISPH_PRECOND_AMG, CHOICES3(PRECOND_NAMES),
-         "CG preconditioner of the compact PPE: the diagonal, symmetric successive over-relaxation (src/cg.c), "
-         "or a smoothed-aggregation multigrid V-cycle (src/amg.c)"),
+         "CG preconditioner of the pressure solve: the diagonal, symmetric successive over-relaxation (src/cg.c), "
+         "or a smoothed-aggregation multigrid V-cycle (src/amg.h); the exact projection's SSOR and AMG work on its "
+         "compact surrogate (src/projection_pc.c)"),
     REAL("solver.ssor_omega", ssor_omega, 1.7, 0.1, 1.99, "-", "relaxation factor of the SSOR preconditioner"),
     REAL("solver.amg_strength", amg_strength, 0.08, 0, 0.9, "-",
          "AMG strength threshold theta: a_ij couples i and j when a_ij^2 > theta^2 a_ii a_jj"),
@@ -236,8 +237,13 @@ static const isph_key keys[] = {
          "initial velocity field (strain: u = -U (x - xc) / R, v = U (y - yc) / R about disc.1)"),
     REAL("init.speed", init_speed, 1.0, 0, 1e3, "m/s", "velocity scale U of init.flow"),
 
-    INT("capacity.neighbours", neighbours, ISPH_NEIGHBOURS_PER_PARTICLE, 1, 1024, "-",
-        "neighbour-pool entries per particle (mean, self included)"),
+    INT("capacity.neighbours", neighbours, ISPH_NEIGHBOURS_PER_PARTICLE, 0, 1024, "-",
+        "neighbour-pool entries per fluid particle (mean, self included; 0: pi (R/dx)^2 for the search radius R "
+        "plus ISPH_NEIGHBOURS_HEADROOM percent)"),
+    INT("capacity.wall_neighbours", wall_neighbours, ISPH_WALL_NEIGHBOURS_PER_PARTICLE, 0, 1024, "-",
+        "neighbour-pool entries per wall particle (mean; a wall row holds its fluid neighbours, or with the exact "
+        "projection every neighbour of a wall next to fluid; 0: a third of capacity.neighbours, two thirds with the "
+        "exact projection)"),
     INT("output.png_width", png_width, 640, 16, 8192, "pixels", "PNG snapshot width"),
     ENUM("output.png_field", png_field, ISPH_PNG_PRESSURE, CHOICES5(PNG_NAMES),
          "what the PNG snapshot colours (concentration: 0..1, 0 in one-fluid scenes)"),

@@ -67,12 +67,14 @@ static void wall_terms(row_sums *a, isph_real vj, isph_real lf, isph_real gx, is
 static void store(isph_sim *s, int i, const row_sums *a) {
   s->phi[i] = a->phi;
   s->divr[i] = a->divr;
-  s->hwx[i] = a->hx;
-  s->hwy[i] = a->hy;
-  s->gw[4 * i] = a->gxx;
-  s->gw[4 * i + 1] = a->gxy;
-  s->gw[4 * i + 2] = a->gyx;
-  s->gw[4 * i + 3] = a->gyy;
+  if (s->gw) { /* the compact projection's wall ghosts (the exact one has wall unknowns: sim.c) */
+    s->hwx[i] = a->hx;
+    s->hwy[i] = a->hy;
+    s->gw[4 * i] = a->gxx;
+    s->gw[4 * i + 1] = a->gxy;
+    s->gw[4 * i + 2] = a->gyx;
+    s->gw[4 * i + 3] = a->gyy;
+  }
   s->swx[i] = a->sx;
   s->swy[i] = a->sy;
   s->surface[i] = (unsigned char)(a->divr < s->prm.fs_threshold);
@@ -328,4 +330,22 @@ void isph_pairs_update(isph_sim *s) {
     for (i = 0; i < s->n_fluid; i++) virtual_sums(s, i);
   }
   s->stats.n_surface = ns;
+}
+
+/* div(u)_i = sum_j V_j (u_j - u_i) . grad_i W_ij over the fluid neighbours
+ * j of row i (the pair cache of the step). Wall neighbours are left out:
+ * in the PPE the wall enters through its Neumann condition (ppe.c) and the
+ * diagnostic measures what the PPE drives to zero (diag.c). */
+isph_real isph_pairs_divergence(const isph_sim *s, const isph_real *u, const isph_real *v, int i) {
+  const isph_grid *g = &s->grid;
+  isph_real d = 0;
+  long k;
+  for (k = g->row[i]; k < g->row[i + 1]; k++) {
+    int j = g->col[k];
+    isph_real vj;
+    if (j >= s->n_fluid) continue;
+    vj = isph_sim_volume(s, j);
+    d += vj * ((u[j] - u[i]) * s->pgx[k] + (v[j] - v[i]) * s->pgy[k]);
+  }
+  return d;
 }

@@ -19,6 +19,11 @@ void isph_pairs_wall_gradient(const isph_sim *s, int i, isph_real dt, isph_real 
  * (div r < solver.fs_implicit_limit): its virtual part (virtual_sums) and the
  * corrector's completed gradient (pgrad.c) both ask. */
 int isph_pairs_completes(const isph_sim *s, int i);
+/* src/pairs.c: the velocity divergence of the fluid field (u, v) at row i in
+ * difference form, sum_j V_j (u_j - u_i) . grad_i W_ij over the fluid
+ * neighbours (walls left out): div(u*) of the PPE (ppe.c) and div(u^{n+1})
+ * of the diagnostics (diag.c). */
+isph_real isph_pairs_divergence(const isph_sim *s, const isph_real *u, const isph_real *v, int i);
 
 /* src/walls.c: wall velocities for the no-slip viscous term (Adami, Hu &
  * Adams 2012: u_w = 2 u_wall - sum_f u_f W_wf / sum_f W_wf, wall at rest). */
@@ -61,6 +66,12 @@ int isph_ppe_culprit(const isph_sim *s, const char **how);
  * into ax, ay. */
 isph_status isph_projection_solve(isph_sim *s, isph_real dt, isph_error *err);
 void isph_projection_accel(isph_sim *s);
+/* src/projection_pc.c: the preconditioner of its CG (solver.preconditioner):
+ * set up from the step's unknowns, pair factors and diagonal (the
+ * surrogate's diagonal goes into the own slots of s->mat, its inverse into
+ * s->cg.inv_diag), then z = M^-1 r. */
+isph_status isph_projection_pc_setup(isph_sim *s, isph_error *err);
+void isph_projection_pc_apply(isph_sim *s, const isph_real *r, isph_real *z);
 
 /* src/pgrad.c: u^{n+1} = u* - dt grad(P)/rho with the chosen operator,
  * then x^{n+1} = x^n + dt u^{n+1} (u^{n+1} / eta in a porous zone). */

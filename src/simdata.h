@@ -32,6 +32,12 @@ struct isph_sim {
   int with_c;      /* concentration c: scalar.N regions */
   int with_sps;    /* SPS nut, tau: sps.enabled */
   int with_porous; /* porosity eta, drag factors dfac: porous.N zones */
+  /* neighbour capacities (sim.c): entries per fluid and per wall particle
+   * (capacity.neighbours, capacity.wall_neighbours, or from the kernel), the
+   * pool of both, and the pair cache: the fluid rows (the compact projection
+   * reads no pair of a wall row) or, with the exact projection, the pool */
+  int row_fluid, row_wall;
+  long cap_pool;
   long cap_pairs;
   /* particle state (what a restart needs) */
   isph_real *x, *y;   /* position [m] */
@@ -55,11 +61,12 @@ struct isph_sim {
   isph_real *divr;      /* position divergence -sum_j V_j r_ij . grad W_ij [-] */
   /* wall terms (pairs.c), with dr_w = r_w - r_i over the wall neighbours w of i: */
   isph_real *hwx, *hwy; /* H_i = sum_w -2 V_w F_iw dr_w (PPE Neumann term) */
-  isph_real *gw;        /* G_i = sum_w V_w grad_i W_iw (x) dr_w, 4 per particle: xx xy yx yy */
+  isph_real *gw;        /* G_i = sum_w V_w grad_i W_iw (x) dr_w, 4 per particle: xx xy yx yy;
+                         * hwx, hwy and gw carved for the compact projection only */
   isph_real *swx, *swy; /* S_i = sum_w V_w grad_i W_iw */
   isph_real *gpx, *gpy; /* pressure gradient of the last step [Pa/m] (state: restarts need it) */
   isph_real *kgc;       /* L_i = [sum_j V_j grad_i W_ij (x) (r_j - r_i)]^-1, 4 per fluid particle
-                         * (Bonet & Lok 1999), carved for difference_kgc only */
+                         * (Bonet & Lok 1999), carved for difference_kgc with the compact projection only */
   isph_real *fsv;       /* implicit free surface: the virtual part of a truncated support, 3 per fluid
                          * particle: M_i / delta_i (PPE) and (B_full - B_i) n_i / delta_i (gradient),
                          * pairs.c; carved for solver.free_surface = implicit only */
@@ -71,12 +78,12 @@ struct isph_sim {
   isph_real *psx, *psy; /* [n] exact projection: S_r = sum_k V_k grad W_rk over all neighbours */
   isph_real *pdiag;     /* [n] exact projection: diagonal of its operator */
   isph_real *pvol;      /* [n] exact projection: the volumes m / rho of the step */
-  /* pair cache (one entry per neighbour-list entry) */
+  /* pair cache (one entry per neighbour-list entry of the rows it covers: cap_pairs) */
   isph_real *pgx, *pgy; /* grad_i W_ij */
   isph_real *plf;       /* (r_ij . grad_i W_ij) / (r_ij^2 + eps^2) <= 0 */
   isph_real *mat;       /* PPE matrix values */
   isph_cg_work cg;
-  isph_amg amg; /* carved for the compact PPE with solver.preconditioner = amg only */
+  isph_amg amg; /* carved with solver.preconditioner = amg only (either projection) */
   /* time */
   double t;       /* [s] */
   isph_real dt;   /* last step [s] */

@@ -33,20 +33,29 @@
  * next output time crossed in equal steps, a little shorter than the limit,
  * from the first step on);
  * the still tank and the Poiseuille channel with the AMG preconditioner
- * (src/amg.c), the default of solver.preconditioner since: the compact PPE
+ * (src/amg.h), the default of solver.preconditioner since: the compact PPE
  * solved to the same tolerance in fewer iterations (over these 20 steps 6.6 /
  * 8.1 CG iterations per step against SSOR's 32.4 / 22.4; float 3.0 / 5.5
- * against 14.7 / 17.4), other bits. The dam break's exact projection has its
- * own Jacobi CG (projection.c): the same bits;
- * the still tank with CG's dot products summed in chunks of ISPH_SUM_CHUNK =
- * 512 rows (src/par.h: the same bits on any number of threads): its 3200 rows
- * are 7 chunks (double: 6.6 iterations per step as before; float 3.05), the
- * Poiseuille channel's 200 one, so its bits stay, as do the dam break's. */
+ * against 14.7 / 17.4), other bits. The dam break's exact projection had its
+ * own Jacobi CG then (projection.c): the same bits; it changed with that CG
+ * preconditioned by AMG on the compact surrogate (projection_pc.c, the
+ * default solver.preconditioner = amg applying to it since): the same
+ * system solved to the same tolerance in fewer iterations (over these 20
+ * steps 38.2 CG iterations per step against Jacobi's 78.9; float 22.5
+ * against 55.3), other bits; and again with its case's time-step factors
+ * (cases/dam_break.case: time.cfl 0.4, time.pressure_factor 0.5, from the
+ * exact projection's measured stability bound, tests/measured/speed.md):
+ * longer steps; the still tank with CG's dot products summed in chunks of
+ * ISPH_SUM_CHUNK = 512 rows (src/par.h: the same bits on any number of
+ * threads): its 3200 rows are 7 chunks (double: 6.6 iterations per step as
+ * before; float 3.05 against 3.0), the Poiseuille channel's 200 one, so its
+ * bits stay, as do the dam break's (the exact projection's CG sums in
+ * projection.c). */
 #if ISPH_REAL_FLOAT
-static const uint64_t golden[REGRESS_NCASES] = {UINT64_C(0x0a47ef70e12a4d81), UINT64_C(0x00c29819deca79aa),
+static const uint64_t golden[REGRESS_NCASES] = {UINT64_C(0x0a47ef70e12a4d81), UINT64_C(0x658b22c280a9c531),
                                                 UINT64_C(0xc285467e46e5e1d6)};
 #else
-static const uint64_t golden[REGRESS_NCASES] = {UINT64_C(0xffb22d4f16d72deb), UINT64_C(0xa7b49d3ed907f33d),
+static const uint64_t golden[REGRESS_NCASES] = {UINT64_C(0xffb22d4f16d72deb), UINT64_C(0xfde4dd814c7533a4),
                                                 UINT64_C(0x46a9a93e69b44f10)};
 #endif
 
