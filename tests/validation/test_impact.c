@@ -88,8 +88,10 @@ static void test_buchner_p1(void **state) {
   assert_true(peak2 > 1.2 * mean_sim);
   /* the energy only decays (the projection cannot add any, src/projection.c) */
   TU_CHECK_LE(rise / e_av, 0.001, "largest rise of KE + PE above its running minimum / available energy");
-  /* the rise: the experiment's at t* = 2.49, delta-SPH's at H/40 2.57; this coarsest resolution is 0.15 late
-   * (the run-up of a front a few particles thick has to reach the sensor); issue 17 asks for 0.1 */
+  /* the rise: the experiment's at t* = 2.49, delta-SPH's at H/40 2.57; this coarsest resolution is 0.148
+   * late in double and 0.188 in float with the case's Jacobi CG, 0.181 / 0.214 with the AMG one (the run-up
+   * of a front a few particles thick has to reach the sensor, and the impact moves with the solver's
+   * iterates); issue 17 asks for 0.1 */
   TU_CHECK_LE(fabs(rise_sim - table_rise(exp_, 2, n_exp, 0.1)), 0.2, "time of P1's rise vs Buchner, in t*");
   assert_int_equal(s->stats.n_out, 0);
   tu_sim_free(s);
