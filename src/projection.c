@@ -39,10 +39,10 @@
  * 1000 random fields (tests/unit/test_projection.c); the dam break with walls
  * at 1.2 m runs to T = 12 with KE + PE rising at most 0.08 % of its available
  * energy above its running minimum and no particle lost; the Buchner tank's
- * P1 plateau is 9.6 % over the measured one with the AMG preconditioner
- * (12.4 % with Jacobi: the impact is sensitive to differences below the
- * CG tolerance; tests/validation/test_impact.c; the compact projection's
- * was 33 % under it).
+ * P1 plateau is 12.4 % over the measured one with its case's Jacobi CG
+ * (9.6 % with AMG: the impact is sensitive to differences below the CG
+ * tolerance; tests/validation/test_impact.c; the compact projection's was
+ * 33 % under it).
  * Its weakness is a tank at rest: a smooth near-bed circulation grows to
  * 5e-2 m/s in cases/hydrostatic.case within 0.2 s (the compact projection
  * holds it at 1e-4 m/s), so the default stays compact and the violent cases
