@@ -115,6 +115,24 @@ isph_sim *tu_sim_new(const isph_params *p) {
 }
 
 /* The simulation's record is the start of its arena (isph_sim_init). */
+isph_sim *tu_dambreak(int across, const char *projection, const char *pc) {
+  char sets[7][128];
+  const char *ptr[7];
+  const double dx = 0.146 / across, w = 3 * dx, tank = 4 * 0.146;
+  isph_params prm;
+  int k;
+  snprintf(sets[0], sizeof sets[0], "dx=%.17g", dx);
+  snprintf(sets[1], sizeof sets[1], "domain=%.17g %.17g %.17g 0.6", -w, -w, tank + w);
+  snprintf(sets[2], sizeof sets[2], "wall.1=%.17g %.17g %.17g 0", -w, -w, tank + w);
+  snprintf(sets[3], sizeof sets[3], "wall.2=%.17g 0 0 0.40", -w);
+  snprintf(sets[4], sizeof sets[4], "wall.3=%.17g 0 %.17g 0.40", tank, tank + w);
+  snprintf(sets[5], sizeof sets[5], "solver.preconditioner=%s", pc);
+  snprintf(sets[6], sizeof sets[6], "solver.projection=%s", projection);
+  for (k = 0; k < 7; k++) ptr[k] = sets[k];
+  if (tu_load_case("cases/dam_break.case", ptr, 7, &prm)) return NULL;
+  return tu_sim_new(&prm);
+}
+
 void tu_sim_free(isph_sim *s) { tu_free(s); }
 
 int tu_run_until(isph_sim *s, double t) {

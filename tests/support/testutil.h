@@ -30,6 +30,10 @@ int tu_parse_case(const char *text, isph_params *p);
  * error printed). Free with tu_sim_free. */
 isph_sim *tu_sim_new(const isph_params *p);
 void tu_sim_free(isph_sim *s);
+/* cases/dam_break.case at a/across in the bench's geometry (tank 4a, walls
+ * 0.40 m, three layers), with solver.projection = projection and
+ * solver.preconditioner = pc; NULL on failure, error printed. */
+isph_sim *tu_dambreak(int across, const char *projection, const char *pc);
 /* A simulation of the case text (tu_parse_case), or NULL. */
 isph_sim *tu_scene(const char *text);
 /* Run until time t (or a failure: returns its status, error printed). */

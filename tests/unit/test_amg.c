@@ -414,24 +414,10 @@ static void test_too_large(void **state) {
  * within 1.5 times, and at a/80 below a third of SSOR's (measured 8.9 / 8.8
  * against 60.3; float 5.3 / 5.2 against 40.1). */
 static double dambreak_iterations(int across, const char *pc) {
-  char sets[7][128];
-  const char *ptr[7];
-  const double dx = 0.146 / across, w = 3 * dx, tank = 4 * 0.146;
-  isph_params prm;
-  isph_sim *s;
+  isph_sim *s = tu_dambreak(across, "compact", pc);
   isph_error err;
   int k;
   double mean;
-  snprintf(sets[0], sizeof sets[0], "dx=%.17g", dx);
-  snprintf(sets[1], sizeof sets[1], "domain=%.17g %.17g %.17g 0.6", -w, -w, tank + w);
-  snprintf(sets[2], sizeof sets[2], "wall.1=%.17g %.17g %.17g 0", -w, -w, tank + w);
-  snprintf(sets[3], sizeof sets[3], "wall.2=%.17g 0 0 0.40", -w);
-  snprintf(sets[4], sizeof sets[4], "wall.3=%.17g 0 %.17g 0.40", tank, tank + w);
-  snprintf(sets[5], sizeof sets[5], "solver.preconditioner=%s", pc);
-  snprintf(sets[6], sizeof sets[6], "solver.projection=compact");
-  for (k = 0; k < 7; k++) ptr[k] = sets[k];
-  assert_int_equal(tu_load_case("cases/dam_break.case", ptr, 7, &prm), 0);
-  s = tu_sim_new(&prm);
   assert_non_null(s);
   for (k = 0; k < 15; k++) assert_int_equal(isph_step(s, &err), ISPH_OK);
   mean = (double)s->stats.cg_iterations_total / 15;
